@@ -1,10 +1,11 @@
 // `capsflow rigid --shape sphere|spheroid|FILE.off|FILE.obj [--aspect R] [--axis x|y|z]
-//  [--level L] [--radius a] [--json]`: the 6 x 6 resistance matrix of a rigid body in unbounded
+//  [--level L] [--radius a] [--curved] [--json]`: the 6 x 6 resistance matrix of a rigid body in unbounded
 // Stokes flow (viscosity 1; stokes/rigid_body.hpp, docs/stokes.md): rows (Fx, Fy, Fz, Tx, Ty, Tz),
 // columns (Ux, Uy, Uz, Omega_x, Omega_y, Omega_z), force and torque on the fluid, torque about the
 // polyhedron's volume centre. Also prints the mesh used (nodes, triangles, area, volume).
 // sphere: icosphere of radius a; spheroid: prolate spheroid of aspect R with (a1 a2^2)^(1/3) = a;
-// a file: the mesh as read, scaled by a.
+// a file: the mesh as read, scaled by a. --curved: the triangles stand for the sphere through their
+// nodes (curved elements, stokes/sphere_surface.hpp; the nodes must lie on one sphere).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -34,6 +35,7 @@ struct RigidArguments {
   std::string axis = "z";
   int level = 2;
   double radius = 1.0;
+  bool curved = false;
   bool json = false;
 };
 
@@ -102,7 +104,9 @@ void run_rigid(const RigidArguments& args) {
   axis_option(args.axis);
   const SurfaceMesh mesh = build_mesh(args);
   const Vec3 centre = volume_centre(mesh);
-  const RigidBody body(mesh, centre);
+  SingleLayerOptions options;
+  options.geometry = args.curved ? SurfaceGeometry::sphere : SurfaceGeometry::flat;
+  const RigidBody body(mesh, centre, options);
   const Matrix6d& r = body.resistance_matrix();
   const double area = surface_area(mesh), volume = enclosed_volume(mesh);
   if (args.json) {
@@ -153,6 +157,8 @@ void register_rigid_command(CLI::App& app) {
   cmd->add_option("--radius", args->radius,
                   "sphere radius; spheroid characteristic length (a1 a2^2)^(1/3); scale of a file")
       ->capture_default_str();
+  cmd->add_flag("--curved", args->curved,
+                "curved elements on the sphere through the nodes (sphere meshes only)");
   cmd->add_flag("--json", args->json, "print one JSON object (key \"resistance\": 6 rows)");
   cmd->callback([args] { run_rigid(*args); });
 }

@@ -87,6 +87,13 @@ struct Parts {
   SingleLayerOperator membrane_op;
   std::unique_ptr<RigidBody> body;
   SingleLayerOperator sphere_op;
+  // The sphere on curved elements (the model's default) and, as a baseline, flat ones.
+  SingleLayerOptions sphere_options(SurfaceGeometry geometry) const {
+    SingleLayerOptions o = p.model.setup().single_layer;
+    o.geometry = geometry;
+    return o;
+  }
+  SingleLayerOperator flat_sphere_op;
   Eigen::Matrix3Xd x, density, u_self, sphere_background, u_sphere, traction;
   std::vector<double> sx, sy, sz, wx, wy, wz, ux, uy, uz;
 
@@ -94,8 +101,9 @@ struct Parts {
       : p(level, precision),
         membrane_op(p.model.setup().reference_membrane, p.model.setup().single_layer),
         body(std::make_unique<RigidBody>(p.model.sphere_surface(p.y), p.model.layout().sphere_centre(p.y),
-                                         p.model.setup().single_layer)),
-        sphere_op(p.model.sphere_surface(p.y), p.model.setup().single_layer) {
+                                         sphere_options(SurfaceGeometry::sphere))),
+        sphere_op(p.model.sphere_surface(p.y), sphere_options(SurfaceGeometry::sphere)),
+        flat_sphere_op(p.model.sphere_surface(p.y), sphere_options(SurfaceGeometry::flat)) {
     x = p.model.layout().membrane(p.y);
     density.resize(3, x.cols());
     for (Eigen::Index i = 0; i < x.cols(); ++i)
@@ -104,6 +112,7 @@ struct Parts {
     membrane_op.apply_to_points(x, density, body->nodes(), sphere_background);
     traction = body->mobility(sphere_background, Vec3(0, 0, 1), Vec3::Zero()).traction;
     sphere_op.apply_to_points(body->nodes(), traction, x, u_sphere);
+    flat_sphere_op.apply_to_points(body->nodes(), traction, x, u_sphere);
     const Eigen::Index n = x.cols();
     for (auto* v : {&sx, &sy, &sz, &wx, &wy, &wz, &ux, &uy, &uz}) v->resize(n);
     for (Eigen::Index j = 0; j < n; ++j) {
@@ -160,6 +169,11 @@ void SphereToMembrane(benchmark::State& state) {
     q.sphere_op.apply_to_points(q.body->nodes(), q.traction, q.x, q.u_sphere);
   });
 }
+void SphereToMembraneFlatSphere(benchmark::State& state) {
+  run_part(state, [](Parts& q) {
+    q.flat_sphere_op.apply_to_points(q.body->nodes(), q.traction, q.x, q.u_sphere);
+  });
+}
 
 // apply_self on an icosphere of N nodes against the floor N^2 ops_per_pair / peak (one thread).
 void OperatorApply(benchmark::State& state) {
@@ -208,6 +222,7 @@ BENCHMARK(MembraneSelf)->Apply(step_levels);
 BENCHMARK(MembraneToSphere)->Apply(step_levels);
 BENCHMARK(SphereMobility)->Apply(step_levels);
 BENCHMARK(SphereToMembrane)->Apply(step_levels);
+BENCHMARK(SphereToMembraneFlatSphere)->Apply(step_levels);
 BENCHMARK(OperatorApply)->Apply(apply_levels);
 
 }  // namespace

@@ -80,6 +80,7 @@ struct SolverConfig {
   bool volume_correction = false;  // restore V0 after each step (scaling about the volume centre)
   double near_distance = 3.0;      // single-layer near-field radius, in longest mesh edges, [1, 20]
   std::string precision = "double";  // far-field pair arithmetic: "double" or "mixed" (float pairs)
+  std::string sphere_geometry = "curved";  // rigid sphere's elements: "curved" (on the sphere) or "flat"
 };
 
 struct RunConfig {

@@ -22,8 +22,10 @@ CapsuleModel::CapsuleModel(CapsuleSetup setup)
     sphere_reference_ = icosphere(s.level, s.radius);
     springs_.emplace(setup_.reference_membrane, Vec3::Zero(), s.radius, setup_.major_axis,
                      setup_.major_semi_axis, s.tethers);
-    sphere_operator_.emplace(sphere_reference_, setup_.single_layer);
-    sphere_body_ = std::make_unique<RigidBody>(sphere_reference_, Vec3::Zero(), setup_.single_layer);
+    SingleLayerOptions sphere_options = setup_.single_layer;
+    sphere_options.geometry = s.geometry;
+    sphere_operator_.emplace(sphere_reference_, sphere_options);
+    sphere_body_ = std::make_unique<RigidBody>(sphere_reference_, Vec3::Zero(), sphere_options);
     sphere_background_.resize(3, sphere_reference_.node_count());
   }
   load_.resize(3, n);

@@ -26,6 +26,9 @@ struct SphereSetup {
   int level = 2;
   double radius = 0.25;  // a_r = a_c (V / V_r)^(-1/3)
   TetherParameters tethers{100.0, 0.5};
+  // The surface its triangles stand for: the sphere itself (curved elements, sphere_surface.hpp;
+  // torque error 4e-4 at level 2) or the inscribed polyhedron (2 %; docs/stokes.md).
+  SurfaceGeometry geometry = SurfaceGeometry::sphere;
 };
 
 struct CapsuleSetup {

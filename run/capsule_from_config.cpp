@@ -47,6 +47,8 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
     sphere.level = config.mesh.sphere_level;
     sphere.radius = sphere_radius(c);
     sphere.tethers = TetherParameters{c.spring_ratio / c.bond_number, c.spring_band};
+    sphere.geometry = config.solver.sphere_geometry == "flat" ? SurfaceGeometry::flat
+                                                              : SurfaceGeometry::sphere;
     const double clearance = setup.reference_membrane.nodes.colwise().norm().minCoeff() - sphere.radius;
     if (!(clearance > 0.0)) {
       throw ConfigError("capsule.volume_ratio " + std::to_string(c.volume_ratio) +

@@ -4,6 +4,7 @@ add_library(capsflow_stokes
   element_grid.cpp
   far_field.cpp
   near_field.cpp
+  sphere_surface.cpp
   single_layer.cpp
   rigid_body.cpp)
 # Highway (Debian's libhwy-dev) for the explicit-SIMD kernels, dispatched at run time

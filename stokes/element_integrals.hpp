@@ -15,6 +15,11 @@
 // The near-singular error is controlled by `subdivision_ratio`; targets closer to T than
 // diameter(T) / 2^max_depth are integrated with the 7-point rule at the finest level.
 //
+// Curved elements: with a SphereSurface (sphere_surface.hpp) every quadrature point y of the flat
+// triangle is placed at its projection P(y) on the sphere, with its weight times dS_sphere / dS_flat;
+// the polar rule then integrates in u numerically as well, and "in the plane" becomes "on the
+// sphere over T". nullptr: the flat triangle.
+//
 // Blending (single_layer.hpp): with blend_radius rho > 0 the integrand is multiplied by the
 // smooth cut-off psi = (1 - s)^3 (1 + 3 s), s = |x - y|^2 / rho^2, for s < 1 and 0 beyond: C^2 at
 // r = rho, and 1 - psi = 6 s^2 - 8 s^3 + 3 s^4 = O(r^4) at r = 0, so that the far part
@@ -24,6 +29,7 @@
 
 #include "mesh/surface_mesh.hpp"
 #include "stokes/near_field.hpp"
+#include "stokes/sphere_surface.hpp"
 #include "stokes/stokeslet.hpp"
 
 namespace capsflow {
@@ -47,13 +53,14 @@ inline double blend_weight(double r2, double inv_rho2) {
 // x is vertex `k` of T = (a, b, c) (exactly; the caller knows it from the topology).
 ElementBlocks stokeslet_element_singular(int k, const Vec3& a, const Vec3& b, const Vec3& c,
                                          const ElementQuadratureOptions& options,
-                                         double blend_radius = 0.0);
+                                         double blend_radius = 0.0,
+                                         const SphereSurface* sphere = nullptr);
 
 // Any x: detects the in-plane case (x within 1e-10 * diameter of T's plane and inside T) and
 // integrates it as singular, otherwise adaptively.
 ElementBlocks stokeslet_element(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                                 const ElementQuadratureOptions& options,
-                                double blend_radius = 0.0);
+                                double blend_radius = 0.0, const SphereSurface* sphere = nullptr);
 
 // sum_k B_k f_k for the nodal densities (fa, fb, fc) of T, without forming the blocks: the same
 // quadrature as the two functions above (equal to round-off; the polar radial moments in closed
@@ -61,10 +68,12 @@ ElementBlocks stokeslet_element(const Vec3& x, const Vec3& a, const Vec3& b, con
 Vec3 stokeslet_element_apply_singular(int k, const Vec3& a, const Vec3& b, const Vec3& c,
                                       const Vec3& fa, const Vec3& fb, const Vec3& fc,
                                       const ElementQuadratureOptions& options,
-                                      double blend_radius = 0.0);
+                                      double blend_radius = 0.0,
+                                      const SphereSurface* sphere = nullptr);
 Vec3 stokeslet_element_apply(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                              const Vec3& fa, const Vec3& fb, const Vec3& fc,
-                             const ElementQuadratureOptions& options, double blend_radius = 0.0);
+                             const ElementQuadratureOptions& options, double blend_radius = 0.0,
+                             const SphereSurface* sphere = nullptr);
 
 // stokeslet_element_apply with the kernel evaluation deferred: in the in-plane (singular) case the
 // result is returned; otherwise zero is returned and the adaptive rule's points y_q with weighted
@@ -74,6 +83,7 @@ Vec3 stokeslet_element_apply(const Vec3& x, const Vec3& a, const Vec3& b, const 
 Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                                       const Vec3& fa, const Vec3& fb, const Vec3& fc,
                                       const ElementQuadratureOptions& options, double blend_radius,
-                                      PointBuffer& points);
+                                      PointBuffer& points,
+                                      const SphereSurface* sphere = nullptr);
 
 }  // namespace capsflow

@@ -24,11 +24,11 @@ constexpr int kVectors = 4;
 constexpr std::ptrdiff_t kSourceBlock = 1024;
 
 // One pair for a vector of targets p and a broadcast source y with weight w:
-//   a += w / |r| + r (r . w) / |r|^3,  r = p - y, lanes with r = 0 skipped (kFarFieldOpsPerPair in
-// bench/fma_probe.hpp counts these operations).
+//   a += w / |r| + r (r . w) / |r|^3,  r = p - y, lanes with |r|^2 <= skip2 skipped
+// (kFarFieldOpsPerPair in bench/fma_probe.hpp counts these operations).
 template <class D, class V = hn::Vec<D>>
-HWY_INLINE void add_pair(D d, V px, V py, V pz, V yx, V yy, V yz, V wx, V wy, V wz, V& ax, V& ay,
-                         V& az) {
+HWY_INLINE void add_pair(D d, V px, V py, V pz, V yx, V yy, V yz, V wx, V wy, V wz, V skip2,
+                         V& ax, V& ay, V& az) {
   const V rx = hn::Sub(px, yx), ry = hn::Sub(py, yy), rz = hn::Sub(pz, yz);
   const V r2 = hn::MulAdd(rz, rz, hn::MulAdd(ry, ry, hn::Mul(rx, rx)));
   V estimate;
@@ -37,7 +37,7 @@ HWY_INLINE void add_pair(D d, V px, V py, V pz, V yx, V yy, V yz, V wx, V wy, V 
   } else {
     estimate = rsqrt_f32(d, r2);
   }
-  const V inv_r = hn::IfThenElseZero(hn::Gt(r2, hn::Zero(d)), estimate);
+  const V inv_r = hn::IfThenElseZero(hn::Gt(r2, skip2), estimate);
   const V inv_r3 = hn::Mul(inv_r, hn::Mul(inv_r, inv_r));
   const V rw = hn::Mul(hn::MulAdd(rz, wz, hn::MulAdd(ry, wy, hn::Mul(rx, wx))), inv_r3);
   ax = hn::MulAdd(rx, rw, hn::MulAdd(wx, inv_r, ax));
@@ -68,11 +68,12 @@ void TileDouble(const PointStokesletSources& s, const double* HWY_RESTRICT tx,
     pz[v] = hn::Load(d, buf[2] + v * lanes);
     ax[v] = ay[v] = az[v] = hn::Zero(d);
   }
+  const V skip2 = hn::Set(d, s.skip_radius2);
   for (std::ptrdiff_t j = 0; j < s.count; ++j) {
     const V yx = hn::Set(d, s.x[j]), yy = hn::Set(d, s.y[j]), yz = hn::Set(d, s.z[j]);
     const V wx = hn::Set(d, s.wx[j]), wy = hn::Set(d, s.wy[j]), wz = hn::Set(d, s.wz[j]);
     for (int v = 0; v < kVectors; ++v) {
-      add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, ax[v], ay[v], az[v]);
+      add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, skip2, ax[v], ay[v], az[v]);
     }
   }
   for (int v = 0; v < kVectors; ++v) {
@@ -88,7 +89,7 @@ void TileDouble(const PointStokesletSources& s, const double* HWY_RESTRICT tx,
 // double accumulators in a fixed order.
 constexpr std::ptrdiff_t kMixedChunk = 128;
 
-void TileMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count,
+void TileMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count, float skip_radius2,
                const double* HWY_RESTRICT tx, const double* HWY_RESTRICT ty,
                const double* HWY_RESTRICT tz, std::ptrdiff_t t0, int count,
                double* HWY_RESTRICT ux, double* HWY_RESTRICT uy, double* HWY_RESTRICT uz) {
@@ -111,6 +112,7 @@ void TileMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count,
     pz[v] = hn::Load(d, buf[2] + v * lanes);
   }
   const V zero = hn::Zero(d);
+  const V skip2 = hn::Set(d, skip_radius2);
   for (std::ptrdiff_t j0 = 0; j0 < source_count; j0 += kMixedChunk) {
     const std::ptrdiff_t j1 = std::min(source_count, j0 + kMixedChunk);
     V ax[kF], ay[kF], az[kF];
@@ -119,7 +121,7 @@ void TileMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count,
       const V yx = hn::Set(d, f[0][j]), yy = hn::Set(d, f[1][j]), yz = hn::Set(d, f[2][j]);
       const V wx = hn::Set(d, f[3][j]), wy = hn::Set(d, f[4][j]), wz = hn::Set(d, f[5][j]);
       for (int v = 0; v < kF; ++v) {
-        add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, ax[v], ay[v], az[v]);
+        add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, skip2, ax[v], ay[v], az[v]);
       }
     }
     for (int v = 0; v < kF; ++v) {
@@ -160,11 +162,11 @@ void RangeDouble(const PointStokesletSources& sources, const double* tx, const d
 }
 
 void RangeMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count,
-                const double* tx, const double* ty, const double* tz, std::ptrdiff_t begin,
+                float skip_radius2, const double* tx, const double* ty, const double* tz, std::ptrdiff_t begin,
                 std::ptrdiff_t end, double* ux, double* uy, double* uz) {
   const std::ptrdiff_t tile = 2 * static_cast<std::ptrdiff_t>(hn::Lanes(hn::ScalableTag<float>()));
   for (std::ptrdiff_t t0 = begin; t0 < end; t0 += tile)
-    TileMixed(f, source_count, tx, ty, tz, t0, static_cast<int>(std::min(tile, end - t0)), ux, uy,
+    TileMixed(f, source_count, skip_radius2, tx, ty, tz, t0, static_cast<int>(std::min(tile, end - t0)), ux, uy,
               uz);
 }
 
@@ -218,8 +220,8 @@ void stokeslet_point_sum_mixed(const PointStokesletSources& sources, const doubl
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < tiles; ++k) {
     const std::ptrdiff_t begin = k * kWorkItem;
-    HWY_DYNAMIC_DISPATCH(RangeMixed)(f, n, tx, ty, tz, begin,
-                                     std::min(target_count, begin + kWorkItem), ux, uy, uz);
+    HWY_DYNAMIC_DISPATCH(RangeMixed)(f, n, static_cast<float>(sources.skip_radius2), tx, ty, tz,
+                                     begin, std::min(target_count, begin + kWorkItem), ux, uy, uz);
   }
 }
 

@@ -12,8 +12,8 @@
 // sqrt and no division. u_t accumulates the sources in index order j = 0, 1, ..., whatever the
 // thread count (OpenMP splits work items of 64 targets, a multiple of every tile), so results are
 // bitwise independent of the number of threads; they may differ in the last bits between
-// instruction sets (AVX2 and AVX-512 estimates differ). Pairs with x_t == y_j exactly (a target on
-// its own node) are skipped by a select. No fast-math flag: the refinement is written out.
+// instruction sets (AVX2 and AVX-512 estimates differ). Pairs with |x_t - y_j|^2 <= skip_radius2
+// (by default 0: a target exactly on its own node) are skipped by a select. No fast-math flag: the refinement is written out.
 #include <cstddef>
 #include <vector>
 
@@ -35,6 +35,9 @@ struct PointStokesletSources {
   const double* wy;
   const double* wz;
   std::ptrdiff_t count;
+  // Sources this close to a target count as the target itself (single_layer.cpp: a target on a
+  // curved element's quadrature point up to rounding, kCoincidentPoint).
+  double skip_radius2 = 0.0;
 };
 
 // Overwrites u{x,y,z}[t] for t in [begin, end). Serial: call it from inside a parallel loop over

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mesh/mesh_error.hpp"
+#include "stokes/triangle_quadrature.hpp"
 
 namespace capsflow {
 
@@ -27,28 +28,32 @@ RigidBody::RigidBody(const SurfaceMesh& surface, const Vec3& reference_point,
     throw std::invalid_argument("RigidBody: reference_point must be finite");
   const Eigen::Index n = nodes_.cols();
   const Eigen::Matrix3Xi& tri = single_layer_.triangles();
-  nodal_area_.setZero(n);
-  first_moment_.setZero(3, n);
-  Eigen::Matrix3Xd area_vector = Eigen::Matrix3Xd::Zero(3, n);  // c_j = int phi_j n dS
-  double total_area = 0.0;
   for (Eigen::Index e = 0; e < tri.cols(); ++e) {
     const Vec3 x0 = nodes_.col(tri(0, e)), x1 = nodes_.col(tri(1, e)), x2 = nodes_.col(tri(2, e));
-    const Vec3 av = 0.5 * (x1 - x0).cross(x2 - x0);
-    const double area = av.norm();
-    if (!(area > 0.0))
+    if (!((x1 - x0).cross(x2 - x0).norm() > 0.0))
       throw MeshError("RigidBody: triangle " + std::to_string(e) + " is degenerate");
-    total_area += area;
-    const std::array<Vec3, 3> r{x0 - reference_point, x1 - reference_point,
-                                x2 - reference_point};
-    const Vec3 r_sum = r[0] + r[1] + r[2];
-    for (int l = 0; l < 3; ++l) {
-      const int j = tri(l, e);
-      nodal_area_[j] += area / 3.0;
-      area_vector.col(j) += av / 3.0;
-      // sum_k A (1 + delta_kl) / 12 r_k = A / 12 (r_sum + r_l)
-      first_moment_.col(j) += area / 12.0 * (r_sum + r[l]);
+  }
+  // Force, torque and the deflation vector with the operator's own surface quadrature (Radon's
+  // 7 points: exact for these degree-2 integrands on flat elements; on the sphere for curved ones):
+  // A_j = int phi_j dS, m_j = int phi_j (x - x_ref) dS, c_j = int phi_j n dS.
+  const SingleLayerOperator::SurfacePoints quad = single_layer_.surface_points(nodes_);
+  const TriangleRule7& rule = radon_rule7();
+  nodal_area_.setZero(n);
+  first_moment_.setZero(3, n);
+  Eigen::Matrix3Xd area_vector = Eigen::Matrix3Xd::Zero(3, n);
+  for (Eigen::Index e = 0; e < tri.cols(); ++e) {
+    for (int q = 0; q < 7; ++q) {
+      const Eigen::Index i = 7 * e + q;
+      for (int k = 0; k < 3; ++k) {
+        const double w = quad.weights[i] * rule.barycentric[q][k];
+        const int j = tri(k, e);
+        nodal_area_[j] += w;
+        first_moment_.col(j) += w * (quad.points.col(i) - reference_point);
+        area_vector.col(j) += w * quad.normals.col(i);
+      }
     }
   }
+  const double total_area = quad.weights.sum();
 
   Eigen::MatrixXd k_mat = single_layer_.assemble_self(nodes_);
   const double a_eff = std::sqrt(total_area / (4.0 * std::numbers::pi));

@@ -14,10 +14,10 @@
 // int f.n dS = 0 whenever rhs has zero flux (rigid motions and incompressible backgrounds), and
 // the added eigenvalue has the scale of S's own. Normal-pressure components have no net force or
 // torque on a closed polyhedron (sum of area vectors = 0), so F and T are unaffected.
-// Force and torque are exact integrals of the piecewise-linear traction over flat triangles:
-//   F = sum_j A_j f_j                           (A_j = int phi_j dS, the nodal area),
-//   T = sum_T sum_{k,l} M^T_kl (x_k - x_ref) x f_l,  M^T_kl = A_T (1 + delta_kl) / 12
-// (the consistent mass matrix of the linear triangle).
+// Force and torque are integrals of the piecewise-linear traction with the single layer's own
+// surface quadrature (SingleLayerOperator::surface_points), exact on flat triangles:
+//   F = sum_j A_j f_j  (A_j = int phi_j dS),   T = sum_j m_j x f_j  (m_j = int phi_j (x - x_ref) dS),
+// and on the sphere itself for SurfaceGeometry::sphere (curved elements, sphere_surface.hpp).
 // K is assembled and LU-factorised once (in place, Eigen::PartialPivLU: 3N x 3N doubles, 472 MB at
 // N = 2,562), and the six rigid-mode solutions are stored; a translation changes nothing in K
 // (translation invariance) nor in the relative positions, so translate_to only moves the nodes.
@@ -65,7 +65,7 @@ class RigidBody {
   // point, quiescent fluid.
   const Matrix6d& resistance_matrix() const { return resistance_; }
 
-  // (F, T) of a nodal traction field, exact for piecewise-linear f on flat triangles.
+  // (F, T) of a nodal traction field (exact for piecewise-linear f on flat triangles).
   Vector6d load(const Eigen::Matrix3Xd& traction) const;
 
  private:
@@ -78,7 +78,7 @@ class RigidBody {
   Eigen::Matrix3Xd body_offsets_;  // nodes - reference point, fixed: translate_to is history-free
   Vec3 reference_point_;
   Eigen::VectorXd nodal_area_;
-  Eigen::Matrix3Xd first_moment_;  // m_l = sum_T sum_k M^T_kl (x_k - x_ref), so T = sum_l m_l x f_l
+  Eigen::Matrix3Xd first_moment_;  // m_l = int phi_l (x - x_ref) dS, so T = sum_l m_l x f_l
   std::unique_ptr<Factorisation> factorisation_;
   Eigen::MatrixXd mode_traction_;  // 3N x 6: traction of unit rigid motions
   Matrix6d resistance_;

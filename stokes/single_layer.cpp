@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -48,12 +49,19 @@ struct SingleLayerOperator::Workspace {
   std::vector<double> tx, ty, tz, ux, uy, uz;  // targets and far-field sums
   Eigen::Matrix3Xd centroids;
   Eigen::VectorXd areas, nodal_area;
+  // int_e lambda_k dS for vertex k of element e (A_e / 3 on flat elements): the vertex rule's weights.
+  Eigen::Matrix3Xd corner_weight;
+  std::optional<SphereSurface> sphere;  // geometry sphere: the sphere through the nodes
+  const SphereSurface* curved() const { return sphere ? &*sphere : nullptr; }
   double h_max = 0.0;  // longest edge of the mesh
   // Blending radius for a target whose nearest node is j: near_distance * node_size[j] (the
   // longest edge around node j), so graded meshes keep small balls where their elements are
   // small; near_distance * h_max for targets with no node within that distance (j = -1).
   Eigen::VectorXd node_size;
   double far_blend_radius = 0.0;
+  // Curved elements' far field: quadrature points within kCoincidentPoint of the smallest
+  // blending ball count as the target itself, as in the near-field sums (near_field.hpp).
+  double coincident_radius2 = 0.0;
 
   double blend_radius(Eigen::Index self_node) const {
     return self_node >= 0 ? far_blend_radius * node_size[self_node] / h_max : far_blend_radius;
@@ -77,7 +85,13 @@ struct SingleLayerOperator::Workspace {
   // subdivision, which are most of them.
   std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz;
 
+  // The far field's point sources: the nodes with A_j f_j (vertex rule) on flat elements; on
+  // curved ones the elements' 7 points with w_q dS f(y_q), because the vertex rule on a curved
+  // patch is only O(h^1.6) at these levels and not monotone (docs/stokes.md).
   PointStokesletSources sources() const {
+    if (sphere)
+      return {qx.data(), qy.data(), qz.data(), qfx.data(), qfy.data(), qfz.data(),
+              static_cast<std::ptrdiff_t>(qx.size()), coincident_radius2};
     return {sx.data(), sy.data(), sz.data(), wx.data(), wy.data(), wz.data(),
             static_cast<std::ptrdiff_t>(sx.size())};
   }
@@ -114,6 +128,12 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
   w.centroids.resize(3, m);
   w.areas.resize(m);
   w.nodal_area.setZero(n);
+  w.corner_weight.resize(3, m);
+  if (options_.geometry == SurfaceGeometry::sphere)
+    w.sphere = fit_sphere(nodes, triangles_);
+  else
+    w.sphere.reset();
+  const TriangleRule7& rule = radon_rule7();
   Eigen::VectorXd& longest_edge = w.longest_edge;
   longest_edge.resize(m);
   for (Eigen::Index e = 0; e < m; ++e) {
@@ -123,7 +143,7 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
     w.areas[e] = 0.5 * (b - a).cross(c - a).norm();
     longest_edge[e] = std::sqrt(
         std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}));
-    for (int k = 0; k < 3; ++k) w.nodal_area[triangles_(k, e)] += w.areas[e] / 3.0;
+    w.corner_weight.col(e).setConstant(w.areas[e] / 3.0);
   }
   w.h_max = longest_edge.maxCoeff();
   if (!(w.h_max > 0.0) || !std::isfinite(w.h_max))
@@ -135,13 +155,20 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
     for (int k = 0; k < 3; ++k)
       w.node_size[triangles_(k, e)] = std::max(w.node_size[triangles_(k, e)], longest_edge[e]);
   w.diameter2 = longest_edge.array().square().matrix();
+  const double smallest_ball = options_.near_distance * w.node_size.minCoeff();
+  w.coincident_radius2 = kCoincidentPoint * smallest_ball * smallest_ball;
   // Every element with a point inside a blending ball (|x - centroid| < rho + longest edge) lies in
   // the 27 cells around x; every node inside it likewise.
   if (!density) w.grid.build(w.centroids, w.far_blend_radius + w.h_max);
   w.node_grid.build(nodes, w.far_blend_radius);
-  const TriangleRule7& rule = radon_rule7();
   for (auto* v : {&w.qx, &w.qy, &w.qz, &w.qw, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m);
+  const SphereSurface* sphere = w.curved();
+  if (sphere) w.corner_weight.setZero();
   for (Eigen::Index e = 0; e < m; ++e) {
+    const double plane_distance =
+        sphere ? sphere->plane_distance(nodes.col(triangles_(0, e)), nodes.col(triangles_(1, e)),
+                                        nodes.col(triangles_(2, e)))
+               : 0.0;
     for (int q = 0; q < 7; ++q) {
       const auto& l = rule.barycentric[q];
       const Eigen::Index i = 7 * e + q;
@@ -150,15 +177,22 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
         y += l[k] * nodes.col(triangles_(k, e));
         if (density) f += l[k] * density->col(triangles_(k, e));
       }
+      w.qw[i] = rule.weights[q] * w.areas[e];
+      if (sphere) {
+        w.qw[i] *= sphere->area_ratio(y, plane_distance);
+        for (int k = 0; k < 3; ++k) w.corner_weight(k, e) += l[k] * w.qw[i];
+        y = sphere->project(y);
+      }
       w.qx[i] = y.x();
       w.qy[i] = y.y();
       w.qz[i] = y.z();
-      w.qw[i] = rule.weights[q] * w.areas[e];
       w.qfx[i] = w.qw[i] * f.x();
       w.qfy[i] = w.qw[i] * f.y();
       w.qfz[i] = w.qw[i] * f.z();
     }
   }
+  for (Eigen::Index e = 0; e < m; ++e)
+    for (int k = 0; k < 3; ++k) w.nodal_area[triangles_(k, e)] += w.corner_weight(k, e);
   w.sx.resize(n);
   w.sy.resize(n);
   w.sz.resize(n);
@@ -176,6 +210,11 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
     }
   }
   if (!density) return;
+  const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
+  w.close_grid.build(w.centroids, ratio * w.h_max);
+  // Curved elements: the far field already is the 7-point rule, so its local part needs no
+  // correction beyond the close elements' (evaluate).
+  if (sphere) return;
   // The blended point set of the apply calls: the elements' 7 points with w_q A_e f(y_q) and the
   // nodes with -A_j f_j, sorted by cells of size rho_max / 2 (a target scans 5 x 5 x 5 cells).
   const Eigen::Index p_count = 7 * m + n;
@@ -183,8 +222,6 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
   for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
   w.near_points.rightCols(n) = nodes;
   w.point_grid.build(w.near_points, 0.5 * w.far_blend_radius);
-  const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
-  w.close_grid.build(w.centroids, ratio * w.h_max);
   constexpr int kPad = 8;  // one vector of the widest target
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
@@ -228,15 +265,28 @@ void for_each_near_correction(const Workspace& w, const Eigen::Matrix3Xi& tri,
                        : tri(2, e) == self_node ? 2
                                                 : -1;
     ElementBlocks blocks = k_self >= 0
-                               ? stokeslet_element_singular(k_self, a, b, c, quad, rho)
-                               : stokeslet_element(x, a, b, c, quad, rho);
-    const double third = w.areas[e] / 3.0;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 r = x - nodes.col(tri(k, e));
-      const double psi = blend_weight(r.squaredNorm(), inv_rho2);
-      if (r.squaredNorm() > 0.0 && psi > 0.0) {
+                               ? stokeslet_element_singular(k_self, a, b, c, quad, rho, w.curved())
+                               : stokeslet_element(x, a, b, c, quad, rho, w.curved());
+    if (w.sphere) {  // the far rule is the 7-point rule (Workspace::sources)
+      const TriangleRule7& rule = radon_rule7();
+      for (int q = 0; q < 7; ++q) {
+        const Eigen::Index i = 7 * e + q;
+        const Vec3 r = x - Vec3(w.qx[i], w.qy[i], w.qz[i]);
+        const double psi = blend_weight(r.squaredNorm(), inv_rho2);
+        if (r.squaredNorm() == 0.0 || psi == 0.0) continue;
         const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
-        for (int q = 0; q < 6; ++q) blocks[k][q] -= third * psi * g[q];
+        for (int k = 0; k < 3; ++k)
+          for (int m = 0; m < 6; ++m) blocks[k][m] -= rule.barycentric[q][k] * w.qw[i] * psi * g[m];
+      }
+    } else {
+      for (int k = 0; k < 3; ++k) {
+        const double third = w.corner_weight(k, e);
+        const Vec3 r = x - nodes.col(tri(k, e));
+        const double psi = blend_weight(r.squaredNorm(), inv_rho2);
+        if (r.squaredNorm() > 0.0 && psi > 0.0) {
+          const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
+          for (int q = 0; q < 6; ++q) blocks[k][q] -= third * psi * g[q];
+        }
       }
     }
     sink(e, blocks);
@@ -305,12 +355,15 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     const double inv_rho2 = 1.0 / (rho * rho);
     // Local part psi G with every element's 7 points, minus the nodes' vertex-rule part, in one
     // vectorised sum over the points within rho (near_field.hpp).
-    std::array<PointRange, 25> ranges;
-    int range_count = 0;
-    w.point_grid.for_each_run(x, 2, [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
-    const std::array<double, 3> local =
-        blended_point_sum(points, ranges.data(), range_count, x.x(), x.y(), x.z(), inv_rho2);
-    Vec3 acc = Vec3(w.ux[t], w.uy[t], w.uz[t]) + Vec3(local[0], local[1], local[2]);
+    Vec3 acc(w.ux[t], w.uy[t], w.uz[t]);
+    if (!w.sphere) {
+      std::array<PointRange, 25> ranges;
+      int range_count = 0;
+      w.point_grid.for_each_run(x, 2, [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
+      const std::array<double, 3> local =
+          blended_point_sum(points, ranges.data(), range_count, x.x(), x.y(), x.z(), inv_rho2);
+      acc += Vec3(local[0], local[1], local[2]);
+    }
     // Elements containing the target (polar) or close to it (adaptive): their 7-point part is
     // replaced by the accurate integral. The adaptive pieces' points and the removed 7-point
     // parts (negated weights) are summed in one vectorised pass.
@@ -330,9 +383,10 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       const Vec3 fa = density.col(triangles_(0, e)), fb = density.col(triangles_(1, e)),
                  fc = density.col(triangles_(2, e));
       acc += k_self >= 0 ? stokeslet_element_apply_singular(k_self, a, b, c, fa, fb, fc,
-                                                            options_.quadrature, rho)
+                                                            options_.quadrature, rho, w.curved())
                          : stokeslet_element_apply_deferred(x, a, b, c, fa, fb, fc,
-                                                            options_.quadrature, rho, close);
+                                                            options_.quadrature, rho, close,
+                                                            w.curved());
       for (Eigen::Index i = 7 * e; i < 7 * e + 7; ++i)
         close.push(w.qx[i], w.qy[i], w.qz[i], -w.qfx[i], -w.qfy[i], -w.qfz[i]);
     });
@@ -359,12 +413,65 @@ void SingleLayerOperator::apply_to_points(const Eigen::Matrix3Xd& source_nodes,
   evaluate(source_nodes, density, targets, false, velocity);
 }
 
+SingleLayerOperator::SurfacePoints SingleLayerOperator::surface_points(
+    const Eigen::Matrix3Xd& source_nodes) const {
+  check_nodes(source_nodes);
+  prepare(source_nodes, nullptr);
+  const Workspace& w = *work_;
+  const Eigen::Index m = triangles_.cols();
+  SurfacePoints out;
+  out.points.resize(3, 7 * m);
+  out.normals.resize(3, 7 * m);
+  out.weights.resize(7 * m);
+  for (Eigen::Index e = 0; e < m; ++e) {
+    const Vec3 a = source_nodes.col(triangles_(0, e)), b = source_nodes.col(triangles_(1, e)),
+               c = source_nodes.col(triangles_(2, e));
+    const Vec3 flat_normal = (b - a).cross(c - a).normalized();
+    for (Eigen::Index i = 7 * e; i < 7 * e + 7; ++i) {
+      out.points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
+      out.weights[i] = w.qw[i];
+      out.normals.col(i) =
+          w.sphere ? Vec3((out.points.col(i) - w.sphere->centre) / w.sphere->radius) : flat_normal;
+    }
+  }
+  return out;
+}
+
+// The 7-point far rule of curved elements as a matrix: row block i, column block of node
+// (k, e) += lambda_k(y_q) w_q dS G(x_i - y_q) / (8 pi), row blocks split over threads.
+void SingleLayerOperator::assemble_curved_far_field(const Eigen::Matrix3Xd& source_nodes,
+                                                    Eigen::MatrixXd& k_mat) const {
+  const Workspace& w = *work_;
+  const TriangleRule7& rule = radon_rule7();
+  k_mat.setZero();
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < node_count_; ++i) {
+    const Vec3 x = source_nodes.col(i);
+    for (Eigen::Index e = 0; e < triangles_.cols(); ++e) {
+      for (int q = 0; q < 7; ++q) {
+        const Eigen::Index p = 7 * e + q;
+        const Vec3 r = x - Vec3(w.qx[p], w.qy[p], w.qz[p]);
+        if (r.squaredNorm() == 0.0) continue;
+        const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
+        Mat3 m;
+        m << g[0], g[1], g[2], g[1], g[3], g[4], g[2], g[4], g[5];
+        for (int k = 0; k < 3; ++k)
+          k_mat.block<3, 3>(3 * i, 3 * triangles_(k, e)) +=
+              (kInv8Pi * rule.barycentric[q][k] * w.qw[p]) * m;
+      }
+    }
+  }
+}
+
 Eigen::MatrixXd SingleLayerOperator::assemble_self(const Eigen::Matrix3Xd& source_nodes) const {
   check_nodes(source_nodes);
   prepare(source_nodes, nullptr);
   const Workspace& w = *work_;
   const Eigen::Index n = node_count_;
   Eigen::MatrixXd k_mat(3 * n, 3 * n);
+  if (w.sphere) {
+    assemble_curved_far_field(source_nodes, k_mat);
+  } else {
   // Far field (vertex rule), column block by column block: contiguous writes.
 #pragma omp parallel for schedule(static)
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -380,6 +487,7 @@ Eigen::MatrixXd SingleLayerOperator::assemble_self(const Eigen::Matrix3Xd& sourc
       k_mat.block<3, 3>(3 * i, 3 * j) << s * g[0], s * g[1], s * g[2], s * g[1], s * g[3],
           s * g[4], s * g[2], s * g[4], s * g[5];
     }
+  }
   }
   // Near corrections: row block by row block (each thread owns its rows).
 #pragma omp parallel for schedule(dynamic, 16)

@@ -33,12 +33,17 @@
 
 namespace capsflow {
 
+// The surface the flat triangles stand for: themselves, or the sphere through their nodes (curved
+// elements by central projection, sphere_surface.hpp; the nodes must lie on one sphere).
+enum class SurfaceGeometry { flat, sphere };
+
 struct SingleLayerOptions {
   // Blending radius rho in units of the local longest edge (see above); larger is more accurate
   // and costs ~near_distance^2 more near-field work.
   double near_distance = 3.0;
   ElementQuadratureOptions quadrature{};
   FarFieldPrecision precision = FarFieldPrecision::double_precision;
+  SurfaceGeometry geometry = SurfaceGeometry::flat;
 
   // Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
@@ -69,6 +74,15 @@ class SingleLayerOperator {
   // density component b at node j.
   Eigen::MatrixXd assemble_self(const Eigen::Matrix3Xd& source_nodes) const;
 
+  // Radon's 7 points of every element (column 7 e + q) where the operator places them, with their
+  // weights w_q dS and the unit normals there: surface integrals consistent with the operator
+  // (RigidBody's force and torque). Throws like the apply calls for an invalid surface.
+  struct SurfacePoints {
+    Eigen::Matrix3Xd points, normals;
+    Eigen::VectorXd weights;
+  };
+  SurfacePoints surface_points(const Eigen::Matrix3Xd& source_nodes) const;
+
   Eigen::Index node_count() const { return node_count_; }
   const Eigen::Matrix3Xi& triangles() const { return triangles_; }
   const SingleLayerOptions& options() const { return options_; }
@@ -77,6 +91,7 @@ class SingleLayerOperator {
   struct Workspace;
   void prepare(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
   void check_nodes(const Eigen::Matrix3Xd& source_nodes) const;
+  void assemble_curved_far_field(const Eigen::Matrix3Xd& source_nodes, Eigen::MatrixXd& k_mat) const;
   // Shared driver of apply_self (self: targets are the source nodes) and apply_to_points.
   void evaluate(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd& density,
                 const Eigen::Matrix3Xd& targets, bool self, Eigen::Matrix3Xd& velocity) const;

@@ -65,6 +65,8 @@ TEST(SimulationConfig, OutOfRangeValuesNameKeyAndRange) {
   expect_error("[capsule]\naxis = \"w\"\n", {"capsule.axis", "\"x\", \"y\", \"z\""});
   expect_error("[forcing]\ntype = \"gusty\"\n", {"forcing.type", "\"random\""});
   expect_error("[solver]\nprecision = \"quad\"\n", {"solver.precision", "\"double\", \"mixed\""});
+  expect_error("[solver]\nsphere_geometry = \"round\"\n",
+               {"solver.sphere_geometry", "\"curved\", \"flat\""});
   expect_error("[time]\ndt = 0.01\n", {"time.dt", "forcing.tau"});
   expect_error("[output]\nfit_window = [50, 15]\n", {"output.fit_window", "start < end"});
   expect_error("[time]\ndt = \"small\"\n", {"time.dt", "must be a number"});

@@ -63,6 +63,29 @@ TEST(RigidBody, SphereDragAndTorqueConverge) {
   for (double order : testing::observed_orders(torque_err)) EXPECT_GT(order, 1.5);
 }
 
+TEST(RigidBody, CurvedSphereTorqueConvergesAtThirdOrder) {
+  // The same sphere on curved elements (sphere_surface.hpp): the polyhedron's missing volume no
+  // longer enters. Measured: drag 7.4e-6, 2.0e-6, 7.6e-7 and torque 3.1e-3, 4.0e-4, 5.2e-5 at levels
+  // 1-3 (torque orders 2.95, 2.96); level 2 meets the 0.5 % the issue asks of the paper's sphere.
+  const double a = 0.7;
+  SingleLayerOptions options;
+  options.geometry = SurfaceGeometry::sphere;
+  std::vector<double> drag_err, torque_err;
+  for (int level = 1; level <= 3; ++level) {
+    const RigidBody body(icosphere(level, a, Vec3(0.3, -0.2, 0.5)), Vec3(0.3, -0.2, 0.5), options);
+    const Matrix6d& r = body.resistance_matrix();
+    drag_err.push_back(std::abs(r.topLeftCorner<3, 3>().diagonal().mean() / (6 * kPi * a) - 1.0));
+    torque_err.push_back(
+        std::abs(r.bottomRightCorner<3, 3>().diagonal().mean() / (8 * kPi * a * a * a) - 1.0));
+    std::printf("curved, level %d: drag %.3e torque %.3e\n", level, drag_err.back(),
+                torque_err.back());
+    EXPECT_LT((r - r.transpose()).norm(), 1e-12 * r.norm());
+  }
+  for (double e : drag_err) EXPECT_LT(e, 2e-5);
+  EXPECT_LT(torque_err[1], 1e-3);
+  for (double order : testing::observed_orders(torque_err)) EXPECT_GT(order, 2.7);
+}
+
 TEST(RigidBody, SphereResistanceIsSymmetricPositiveDefiniteAndUncoupled) {
   const RigidBody body(icosphere(2, 1.0, Vec3(0.3, -0.2, 0.5)), Vec3(0.3, -0.2, 0.5));
   const Matrix6d& r = body.resistance_matrix();

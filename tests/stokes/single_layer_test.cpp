@@ -11,6 +11,7 @@
 
 #include "mesh/icosphere.hpp"
 #include "stokes/single_layer.hpp"
+#include "tests/stokes/smooth_density.hpp"
 
 // Counts global operator new calls (std::vector growth and the like; Eigen allocates with malloc
 // and is checked through sizes staying constant instead) for the allocation-free test below.
@@ -27,12 +28,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace capsflow {
 namespace {
 
-Eigen::Matrix3Xd smooth_density(const Eigen::Matrix3Xd& x) {
-  Eigen::Matrix3Xd f(3, x.cols());
-  for (Eigen::Index i = 0; i < x.cols(); ++i)
-    f.col(i) = Vec3(std::sin(x(1, i)) + 0.3, x(0, i) * x(2, i), std::cos(2.0 * x(0, i)));
-  return f;
-}
+using testing::smooth_density;
 
 TEST(SingleLayer, DenseMatrixReproducesApplySelf) {
   const SurfaceMesh mesh = prolate_spheroid(2, 2.0, Axis::x);

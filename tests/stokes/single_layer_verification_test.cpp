@@ -6,6 +6,7 @@
 // in the far field are all O(h^2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <numbers>
 #include <vector>
@@ -30,15 +31,20 @@ struct IdentityErrors {
   double uniform, normal, rotation;
 };
 
-IdentityErrors sphere_identities(int level) {
+IdentityErrors sphere_identities(int level, SurfaceGeometry geometry = SurfaceGeometry::flat) {
   const SurfaceMesh mesh = icosphere(level, kRadius);
-  const SingleLayerOperator op(mesh);
+  SingleLayerOptions options;
+  options.geometry = geometry;
+  const SingleLayerOperator op(mesh, options);
   const Eigen::Index n = mesh.node_count();
   Eigen::Matrix3Xd f(3, n), u;
   IdentityErrors err{};
 
+  // On curved elements the surface is the sphere itself: F / (4 pi a^2) is the exact total force.
+  const double area =
+      geometry == SurfaceGeometry::sphere ? 4.0 * kPi * kRadius * kRadius : surface_area(mesh);
   const Vec3 force(0.2, -0.4, 1.0);
-  f.colwise() = force / surface_area(mesh);
+  f.colwise() = force / area;
   op.apply_self(mesh.nodes, f, u);
   const Vec3 u_exact = force / (6 * kPi * kRadius);
   err.uniform = (u.colwise() - u_exact).colwise().norm().maxCoeff() / u_exact.norm();
@@ -85,6 +91,29 @@ TEST(SingleLayerVerification, SphereIdentitiesConvergeAtSecondOrder) {
   EXPECT_GT(std::log2(normal[1] / normal[3]) / 2.0, 1.0);
 }
 
+TEST(SingleLayerVerification, CurvedSphereIdentitiesConvergeAtSecondOrder) {
+  std::vector<double> uniform, normal, rotation;
+  for (int level = 1; level <= 4; ++level) {
+    const IdentityErrors e = sphere_identities(level, SurfaceGeometry::sphere);
+    uniform.push_back(e.uniform);
+    normal.push_back(e.normal);
+    rotation.push_back(e.rotation);
+    std::printf("curved, level %d: uniform %.3e  normal %.3e  rotation %.3e\n", level, e.uniform,
+                e.normal, e.rotation);
+  }
+  // On the sphere itself (sphere_surface.hpp) the geometric error is gone: a uniform traction is
+  // represented exactly and only quadrature error remains (measured 3.3e-5 .. 1.5e-6); the
+  // rotation identity keeps the O(h^2) error of the linear density (measured 4.2e-2, 1.1e-2,
+  // 2.9e-3, 7.3e-4: orders 1.91, 1.95, 1.98) and meets the 1e-3 at level 4; the null
+  // space residual: 1.2e-3, 1.8e-4, 2.9e-5, 5.3e-6.
+  EXPECT_LT(uniform.back(), 1e-5);
+  EXPECT_LT(*std::max_element(uniform.begin(), uniform.end()), 1e-4);
+  EXPECT_LT(normal.back(), 1e-5);
+  EXPECT_LT(rotation.back(), 1e-3);
+  for (double order : testing::observed_orders(rotation)) EXPECT_GT(order, 1.85);
+  for (double order : testing::observed_orders(normal)) EXPECT_GT(order, 2.0);
+}
+
 // Maximum error, relative to |F| / (6 pi a), of the uniform-traction single layer evaluated at
 // points at relative distance `gap` outside (sign +1) or inside (-1) the sphere, above the nodes,
 // edge midpoints and element centroids (radially projected).
@@ -92,7 +121,8 @@ double off_surface_error(const SurfaceMesh& mesh, const SingleLayerOperator& op,
                          double sign) {
   const Vec3 force(0.2, -0.4, 1.0);
   Eigen::Matrix3Xd f(3, mesh.node_count());
-  f.colwise() = force / surface_area(mesh);
+  const bool curved = op.options().geometry == SurfaceGeometry::sphere;
+  f.colwise() = force / (curved ? 4.0 * kPi * kRadius * kRadius : surface_area(mesh));
   const Eigen::Index m = mesh.triangle_count();
   Eigen::Matrix3Xd targets(3, 2 * m);
   for (Eigen::Index e = 0; e < m; ++e) {
@@ -124,28 +154,54 @@ TEST(SingleLayerVerification, NearSingularTargetsStayAccurate) {
       EXPECT_LT(err, 1.5e-3) << "gap " << sign * gap;
     }
   }
+  // Curved elements: the targets' distance is measured on the sphere, so close pieces are
+  // subdivided where the sphere (not the flat triangle) comes near; the exact geometry leaves the
+  // quadrature error only (measured 1.8e-7 at 0.1 a up to 3.6e-6 at 0.01 a).
+  SingleLayerOptions options;
+  options.geometry = SurfaceGeometry::sphere;
+  const SingleLayerOperator curved(mesh, options);
+  for (double gap : {0.1, 0.03, 0.01}) {
+    for (double sign : {1.0, -1.0}) {
+      const double err = off_surface_error(mesh, curved, gap, sign);
+      std::printf("curved, gap %+.2f a: %.3e\n", sign * gap, err);
+      EXPECT_LT(err, 1e-5) << "curved, gap " << sign * gap;
+    }
+  }
+}
+
+// Uniform-traction sphere of radius a at `level`, evaluated at the nodes of a concentric level-3
+// sphere of radius 1.2 a, against the translating-sphere field; relative to |F| / (6 pi a).
+double surface_to_surface_error(int level, SurfaceGeometry geometry) {
+  const SurfaceMesh outer = icosphere(3, 1.2 * kRadius);
+  const Vec3 force(1.0, 0.5, -0.25);
+  const SurfaceMesh mesh = icosphere(level, kRadius);
+  SingleLayerOptions options;
+  options.geometry = geometry;
+  const SingleLayerOperator op(mesh, options);
+  Eigen::Matrix3Xd f(3, mesh.node_count()), u;
+  // Exact total force F on the surface the elements stand for (see above).
+  const bool curved = geometry == SurfaceGeometry::sphere;
+  f.colwise() = force / (curved ? 4.0 * kPi * kRadius * kRadius : surface_area(mesh));
+  op.apply_to_points(mesh.nodes, f, outer.nodes, u);
+  double worst = 0.0;
+  for (Eigen::Index t = 0; t < outer.node_count(); ++t)
+    worst = std::max(worst, (u.col(t) - testing::translating_sphere_velocity(outer.nodes.col(t),
+                                                                            force, kRadius))
+                                .norm());
+  return worst / (force.norm() / (6 * kPi * kRadius));
 }
 
 TEST(SingleLayerVerification, SurfaceToSurfaceTranslatingSphereConvergesAtSecondOrder) {
-  // Source: sphere of radius a; targets: the nodes of a concentric sphere of radius 1.2 a.
-  const SurfaceMesh outer = icosphere(3, 1.2 * kRadius);
-  const Vec3 force(1.0, 0.5, -0.25);
   std::vector<double> errors;
   for (int level = 1; level <= 4; ++level) {
-    const SurfaceMesh mesh = icosphere(level, kRadius);
-    const SingleLayerOperator op(mesh);
-    Eigen::Matrix3Xd f(3, mesh.node_count()), u;
-    f.colwise() = force / surface_area(mesh);  // exact total force F (see above)
-    op.apply_to_points(mesh.nodes, f, outer.nodes, u);
-    double worst = 0.0;
-    for (Eigen::Index t = 0; t < outer.node_count(); ++t)
-      worst = std::max(worst, (u.col(t) - testing::translating_sphere_velocity(outer.nodes.col(t),
-                                                                              force, kRadius))
-                                  .norm());
-    errors.push_back(worst / (force.norm() / (6 * kPi * kRadius)));
-    std::printf("level %d: surface-to-surface %.3e\n", level, errors.back());
+    errors.push_back(surface_to_surface_error(level, SurfaceGeometry::flat));
+    const double curved = surface_to_surface_error(level, SurfaceGeometry::sphere);
+    std::printf("level %d: surface-to-surface %.3e  curved %.3e\n", level, errors.back(), curved);
+    // Curved elements: a uniform traction on the exact sphere leaves only quadrature error
+    // (measured 3.5e-5, 7.2e-6, 1.1e-6, 5.0e-9).
+    EXPECT_LT(curved, 1e-4) << "curved, level " << level;
   }
-  // Measured: 1.8e-2, 4.6e-3, 1.4e-3, 2.2e-4 (orders 1.95, 1.75, 2.65).
+  // Flat, measured: 1.8e-2, 4.6e-3, 1.4e-3, 2.2e-4 (orders 1.95, 1.75, 2.65).
   EXPECT_LT(errors.back(), 1e-3);
   for (double order : testing::observed_orders(errors)) EXPECT_GT(order, 1.7);
 }
