@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The coarse reproduction runs of docs/reproduction.md (about 3 h on 2 cores).
 # Usage: scripts/reproduce_coarse.sh BUILD_DIR OUT_DIR
-# Level 1 = 80 membrane / 20 sphere triangles, level 2 = 320 / 80. Runs from rest spend t < ~30 in
+# Level 1 = 80 membrane / 20 sphere triangles, level 2 = 320 / 80. The documented runs predate curved
+# sphere elements: SPHERE_GEOMETRY=curved reruns them with the current default instead. Runs from rest spend t < ~30 in
 # the settling transient (the sphere sinks onto its springs), so deterministic runs go to t = 40
 # and are fitted over 25 <= t <= 40, each against an unforced run of the same mesh and dt.
 set -euo pipefail
@@ -11,9 +12,10 @@ examples="$(realpath "$(dirname "$0")/../examples")"
 scripts="$(realpath "$(dirname "$0")")"
 mkdir -p "$out" && cd "$out"
 capsflow="$build/apps/capsflow"
+geometry=(--set solver.sphere_geometry="${SPHERE_GEOMETRY:-flat}")
 level1=(--set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=5e-4 --set time.t_end=50
         --set output.fit_window=[15,50] --set output.trajectory_every=10 --set output.snapshot_every=10000
-        --set solver.volume_correction=true)
+        --set solver.volume_correction=true "${geometry[@]}")
 # One sinusoidal (Fig. 2b-c) run, one thread: NAME LEVEL SPHERE_LEVEL DT [--set ...]
 sinusoidal() {
   local name=$1 level=$2 sphere=$3 dt=$4
@@ -21,7 +23,7 @@ sinusoidal() {
   OMP_NUM_THREADS=1 "$capsflow" run "$examples/fig2bc_sinusoidal.toml" --out "$name" --quiet --overwrite \
     --set mesh.membrane_level="$level" --set mesh.sphere_level="$sphere" --set time.dt="$dt" \
     --set time.t_end=40 --set output.fit_window=[25,40] --set output.trajectory_every=10 \
-    --set output.snapshot_every=5000 --set solver.volume_correction=true "$@"
+    --set output.snapshot_every=5000 --set solver.volume_correction=true "${geometry[@]}" "$@"
 }
 # Fig. 1, and realisations 0-7 again in mixed precision.
 OMP_NUM_THREADS=1 "$capsflow" ensemble "$examples/fig1.toml" -n 16 -j 2 --out fig1-l1-double --quiet "${level1[@]}"
