@@ -22,3 +22,7 @@ set_tests_properties(RigidCommand.BadLevelNamesTheOption PROPERTIES LABELS integ
   PASS_REGULAR_EXPRESSION "--level must be in \\[0, 4\\]")
 add_test(NAME RigidCommand.BadAspectFails COMMAND capsflow rigid --shape spheroid --aspect 0.5)
 set_tests_properties(RigidCommand.BadAspectFails PROPERTIES LABELS integration WILL_FAIL TRUE)
+# --curved needs a mesh on one sphere: a spheroid is refused with the reason.
+add_test(NAME RigidCommand.CurvedSpheroidIsRefused COMMAND capsflow rigid --shape spheroid --curved --level 1)
+set_tests_properties(RigidCommand.CurvedSpheroidIsRefused PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "nodes are not on one sphere")
