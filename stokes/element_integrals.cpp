@@ -26,6 +26,29 @@ ElementMap element_map(const Vec3& a, const Vec3& b, const Vec3& c, const Sphere
   return {sphere, sphere ? sphere->plane_distance(a, b, c) : 0.0};
 }
 
+// Radon's points written as y_q = common (p0 + p1 + p2) + extra p_k: two barycentric coordinates of
+// every point are equal (`common`), the third (vertex k) is common + extra; the centroid has
+// extra = 0. One multiply-add per point instead of three in the hot deferred path.
+struct RadonForm {
+  double common, extra;
+  int k;
+  double weight;
+};
+const std::array<RadonForm, 7>& radon_forms() {
+  static const std::array<RadonForm, 7> forms = [] {
+    const TriangleRule7& rule = radon_rule7();
+    std::array<RadonForm, 7> out{};
+    for (int q = 0; q < 7; ++q) {
+      const auto& l = rule.barycentric[q];
+      const int k = l[0] != l[1] && l[0] != l[2] ? 0 : (l[1] != l[0] && l[1] != l[2] ? 1 : 2);
+      const double common = l[(k + 1) % 3];
+      out[q] = {common, l[k] - common, k, rule.weights[q]};
+    }
+    return out;
+  }();
+  return forms;
+}
+
 void add_scaled(Sym3<double>& acc, double w, const Sym3<double>& g) {
   for (int m = 0; m < 6; ++m) acc[m] += w * g[m];
 }
@@ -308,32 +331,37 @@ void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const 
   struct Piece {
     Vec3 p[3], f[3];
     int depth;
+    double scale;  // 4^-depth, the piece's area (and squared diameter) over the parent's
   };
   constexpr int kMaxDepth = 30;
   std::array<Piece, 3 * kMaxDepth + 4> stack;
   const int max_depth = std::min(options.max_subdivision_depth, kMaxDepth);
   const double parent_area = 0.5 * (b - a).cross(c - a).norm();
   const double ratio2 = options.subdivision_ratio * options.subdivision_ratio;
+  // Midpoint subdivision makes four copies of the parent at half its size, so a piece's diameter
+  // follows from its depth.
+  const double parent_diam2 =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
   int top = 0;
-  stack[top++] = {{a, b, c}, {fa, fb, fc}, 0};
+  stack[top++] = {{a, b, c}, {fa, fb, fc}, 0, 1.0};
   while (top > 0) {
     const Piece piece = stack[--top];
     const Vec3 &p0 = piece.p[0], &p1 = piece.p[1], &p2 = piece.p[2];
-    const double diam2 = std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(),
-                                   (p0 - p2).squaredNorm()});
+    const double diam2 = parent_diam2 * piece.scale;
     const double dist2 = (x - map.point((p0 + p1 + p2) / 3.0)).squaredNorm();
     if (dist2 < ratio2 * diam2 && piece.depth < max_depth) {
       const Vec3 m01 = 0.5 * (p0 + p1), m12 = 0.5 * (p1 + p2), m20 = 0.5 * (p2 + p0);
       const Vec3 g01 = 0.5 * (piece.f[0] + piece.f[1]), g12 = 0.5 * (piece.f[1] + piece.f[2]),
                  g20 = 0.5 * (piece.f[2] + piece.f[0]);
       const int d = piece.depth + 1;
-      stack[top++] = {{p0, m01, m20}, {piece.f[0], g01, g20}, d};
-      stack[top++] = {{m01, p1, m12}, {g01, piece.f[1], g12}, d};
-      stack[top++] = {{m20, m12, p2}, {g20, g12, piece.f[2]}, d};
-      stack[top++] = {{m12, m20, m01}, {g12, g20, g01}, d};
+      const double q = 0.25 * piece.scale;
+      stack[top++] = {{p0, m01, m20}, {piece.f[0], g01, g20}, d, q};
+      stack[top++] = {{m01, p1, m12}, {g01, piece.f[1], g12}, d, q};
+      stack[top++] = {{m20, m12, p2}, {g20, g12, piece.f[2]}, d, q};
+      stack[top++] = {{m12, m20, m01}, {g12, g20, g01}, d, q};
       continue;
     }
-    leaf(p0, p1, p2, piece.f[0], piece.f[1], piece.f[2], parent_area * std::ldexp(1.0, -2 * piece.depth));
+    leaf(p0, p1, p2, piece.f[0], piece.f[1], piece.f[2], parent_area * piece.scale);
   }
 }
 
@@ -457,15 +485,17 @@ Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& 
   if (on_patch_inside(x, a, b, c, map, p, lp))
     return in_plane_apply(x, p, lp, a, b, c, fa, fb, fc, options.angular_points,
                           inverse_square(blend_radius), map);
-  const TriangleRule7& rule = radon_rule7();
+  const std::array<RadonForm, 7>& forms = radon_forms();
   for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
                           [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,
                               const Vec3& f1, const Vec3& f2, double area) {
-    for (int q = 0; q < 7; ++q) {
-      const auto& l = rule.barycentric[q];
-      const Vec3 y = l[0] * p0 + l[1] * p1 + l[2] * p2;
+    const Vec3* corner[3] = {&p0, &p1, &p2};
+    const Vec3* density[3] = {&f0, &f1, &f2};
+    const Vec3 p_sum = p0 + p1 + p2, f_sum = f0 + f1 + f2;
+    for (const RadonForm& r : forms) {
+      const Vec3 y = r.common * p_sum + r.extra * *corner[r.k];
       const Vec3 at = map.point(y);
-      const Vec3 f = map.weight(y, rule.weights[q] * area) * (l[0] * f0 + l[1] * f1 + l[2] * f2);
+      const Vec3 f = map.weight(y, r.weight * area) * (r.common * f_sum + r.extra * *density[r.k]);
       points.push(at.x(), at.y(), at.z(), f.x(), f.y(), f.z());
     }
   });
