@@ -5,9 +5,12 @@
 namespace capsflow {
 namespace {
 
-// HDF5 prints its own error stack by default; capsflow reports errors itself.
+// HDF5 prints its own error stack by default; capsflow reports errors itself. The setting is per
+// thread in a thread-safe HDF5 (Debian's is), so every thread that opens a file silences its own
+// stack: ensemble workers otherwise printed the stack of each expected miss (a snapshot surface
+// without tensions, probed on resume).
 void silence_hdf5() {
-  static const bool silenced = [] {
+  thread_local const bool silenced = [] {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
