@@ -24,8 +24,10 @@ struct Rigid : Serialised {
   std::unique_ptr<RigidBody> body;
 };
 
-SingleLayerOptions make_options(double near_distance, int angular_points, double subdivision_ratio, int max_depth) {
+SingleLayerOptions make_options(double near_distance, int angular_points, double subdivision_ratio, int max_depth,
+                                bool curved) {
   SingleLayerOptions o;
+  o.geometry = curved ? SurfaceGeometry::sphere : SurfaceGeometry::flat;
   o.near_distance = near_distance;
   o.quadrature.angular_points = angular_points;
   o.quadrature.subdivision_ratio = subdivision_ratio;
@@ -58,7 +60,8 @@ constexpr const char* kOptionsDoc = R"doc(
 Options (stokes/single_layer.hpp, defaults in brackets): near_distance [3.0], the blending radius
 rho in units of the mesh's longest edge; angular_points [8], Gauss points per half angular interval
 of the singular elements; subdivision_ratio [1.0] and max_subdivision_depth [14] of the adaptive
-near-singular quadrature.)doc";
+near-singular quadrature; curved [False]: the triangles stand for the sphere through their nodes
+(curved elements, stokes/sphere_surface.hpp; the nodes must lie on one sphere).)doc";
 
 }  // namespace
 
@@ -74,11 +77,12 @@ f the force per area exerted ON the fluid, given at the nodes. Arrays: nodes, de
 returned velocity are float64 (3, N); targets (3, T). `nodes` defaults to the mesh the operator
 was built with (the operator keeps only its triangles). Long calls release the GIL; one operator
 serialises concurrent calls from several Python threads.)doc") + kOptionsDoc).c_str())
-      .def(py::init([](const SurfaceMesh& mesh, double near_distance, int angular_points, double ratio, int depth) {
-             return std::make_unique<SingleLayer>(mesh, make_options(near_distance, angular_points, ratio, depth));
+      .def(py::init([](const SurfaceMesh& mesh, double near_distance, int angular_points, double ratio, int depth,
+                       bool curved) {
+             return std::make_unique<SingleLayer>(mesh, make_options(near_distance, angular_points, ratio, depth, curved));
            }),
            py::arg("mesh"), py::arg("near_distance") = 3.0, py::arg("angular_points") = 8,
-           py::arg("subdivision_ratio") = 1.0, py::arg("max_subdivision_depth") = 14)
+           py::arg("subdivision_ratio") = 1.0, py::arg("max_subdivision_depth") = 14, py::arg("curved") = false)
       .def_property_readonly("node_count", [](const SingleLayer& s) { return s.op.node_count(); })
       .def(
           "apply_self",
@@ -138,16 +142,16 @@ f the traction the body exerts on the fluid (3, N), F and T the force and torque
 the external load on the body), torque about `reference_point`. Construction assembles and
 LU-factorises the dense 3N x 3N system once (releases the GIL).)doc") + kOptionsDoc).c_str())
       .def(py::init([](const SurfaceMesh& mesh, const py::object& reference_point, double near_distance,
-                       int angular_points, double ratio, int depth) {
+                       int angular_points, double ratio, int depth, bool curved) {
              const Eigen::Vector3d x_ref = to_vec3(reference_point, "reference_point");
-             const SingleLayerOptions options = make_options(near_distance, angular_points, ratio, depth);
+             const SingleLayerOptions options = make_options(near_distance, angular_points, ratio, depth, curved);
              auto r = std::make_unique<Rigid>();
              py::gil_scoped_release release;
              r->body = std::make_unique<RigidBody>(mesh, x_ref, options);
              return r;
            }),
            py::arg("mesh"), py::arg("reference_point"), py::arg("near_distance") = 3.0, py::arg("angular_points") = 8,
-           py::arg("subdivision_ratio") = 1.0, py::arg("max_subdivision_depth") = 14)
+           py::arg("subdivision_ratio") = 1.0, py::arg("max_subdivision_depth") = 14, py::arg("curved") = false)
       .def_property_readonly("nodes", [](const Rigid& r) { return to_numpy(Eigen::Matrix3Xd(r.body->nodes())); },
                              "Current node positions (3, N) (a copy).")
       .def_property_readonly("reference_point", [](const Rigid& r) { return to_numpy(r.body->reference_point()); })

@@ -64,6 +64,17 @@ def test_sphere_resistance_matches_stokes_law(sphere):
     assert np.abs(r[:3, 3:]).max() < 1e-3 * r[0, 0]
 
 
+def test_curved_sphere_resistance_meets_half_a_percent(sphere):
+    # Curved elements (docs/stokes.md): torque 4.0e-4 and drag 2e-6 off at level 2; a spheroid
+    # is refused because its nodes are not on one sphere.
+    r = capsflow.RigidBody(sphere, (0.0, 0.0, 0.0), curved=True).resistance_matrix
+    np.testing.assert_allclose(np.diag(r)[:3], 6 * np.pi, rtol=1e-4)
+    np.testing.assert_allclose(np.diag(r)[3:], 8 * np.pi, rtol=1e-3)
+    with pytest.raises(ValueError, match="not on one sphere"):
+        capsflow.SingleLayerOperator(capsflow.prolate_spheroid(1, 2.0), curved=True).apply_self(
+            np.zeros((3, 42)))
+
+
 def test_mobility_inverts_resistance():
     body = capsflow.RigidBody(capsflow.prolate_spheroid(1, 2.0, "x"), (0.0, 0.0, 0.0))
     force, torque = np.array([0.3, -0.2, 1.0]), np.array([0.1, 0.4, -0.2])
