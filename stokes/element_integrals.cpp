@@ -26,29 +26,6 @@ ElementMap element_map(const Vec3& a, const Vec3& b, const Vec3& c, const Sphere
   return {sphere, sphere ? sphere->plane_distance(a, b, c) : 0.0};
 }
 
-// Radon's points written as y_q = common (p0 + p1 + p2) + extra p_k: two barycentric coordinates of
-// every point are equal (`common`), the third (vertex k) is common + extra; the centroid has
-// extra = 0. One multiply-add per point instead of three in the hot deferred path.
-struct RadonForm {
-  double common, extra;
-  int k;
-  double weight;
-};
-const std::array<RadonForm, 7>& radon_forms() {
-  static const std::array<RadonForm, 7> forms = [] {
-    const TriangleRule7& rule = radon_rule7();
-    std::array<RadonForm, 7> out{};
-    for (int q = 0; q < 7; ++q) {
-      const auto& l = rule.barycentric[q];
-      const int k = l[0] != l[1] && l[0] != l[2] ? 0 : (l[1] != l[0] && l[1] != l[2] ? 1 : 2);
-      const double common = l[(k + 1) % 3];
-      out[q] = {common, l[k] - common, k, rule.weights[q]};
-    }
-    return out;
-  }();
-  return forms;
-}
-
 void add_scaled(Sym3<double>& acc, double w, const Sym3<double>& g) {
   for (int m = 0; m < 6; ++m) acc[m] += w * g[m];
 }
@@ -177,66 +154,6 @@ void curved_polar(const Vec3& x, const Vec3& p, const Vec3& q1, const Vec3& q2, 
   });
 }
 
-Vec3 point_of(const Bary& l, const Vec3& a, const Vec3& b, const Vec3& c) {
-  return l[0] * a + l[1] * b + l[2] * c;
-}
-
-Bary midpoint(const Bary& p, const Bary& q) {
-  return {0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])};
-}
-
-void adaptive(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
-              const ElementQuadratureOptions& options, double inv_rho2, const ElementMap& map,
-              ElementBlocks& out) {
-  struct Piece {
-    std::array<Bary, 3> corner;
-    int depth;
-  };
-  // Depth-first: at most 3 pieces wait per level, so the stack is bounded without allocation.
-  constexpr int kMaxDepth = 30;
-  std::array<Piece, 3 * kMaxDepth + 4> stack;
-  const int max_depth = std::min(options.max_subdivision_depth, kMaxDepth);
-  const double parent_area = 0.5 * (b - a).cross(c - a).norm();
-  const double ratio2 = options.subdivision_ratio * options.subdivision_ratio;
-  const TriangleRule7& rule = radon_rule7();
-  int top = 0;
-  stack[top++] = {{Bary{1, 0, 0}, Bary{0, 1, 0}, Bary{0, 0, 1}}, 0};
-  while (top > 0) {
-    const Piece piece = stack[--top];
-    const Vec3 p0 = point_of(piece.corner[0], a, b, c);
-    const Vec3 p1 = point_of(piece.corner[1], a, b, c);
-    const Vec3 p2 = point_of(piece.corner[2], a, b, c);
-    const double diam2 = std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(),
-                                   (p0 - p2).squaredNorm()});
-    // Distance to the piece where the kernel sees it (on the sphere for curved elements).
-    const double dist2 = (x - map.point((p0 + p1 + p2) / 3.0)).squaredNorm();
-    if (dist2 < ratio2 * diam2 && piece.depth < max_depth) {
-      const Bary m01 = midpoint(piece.corner[0], piece.corner[1]);
-      const Bary m12 = midpoint(piece.corner[1], piece.corner[2]);
-      const Bary m20 = midpoint(piece.corner[2], piece.corner[0]);
-      const int d = piece.depth + 1;
-      stack[top++] = {{piece.corner[0], m01, m20}, d};
-      stack[top++] = {{m01, piece.corner[1], m12}, d};
-      stack[top++] = {{m20, m12, piece.corner[2]}, d};
-      stack[top++] = {{m12, m20, m01}, d};
-      continue;
-    }
-    const double area = parent_area * std::ldexp(1.0, -2 * piece.depth);
-    for (int q = 0; q < 7; ++q) {
-      Bary l{};
-      for (int m = 0; m < 3; ++m)
-        for (int k = 0; k < 3; ++k) l[k] += rule.barycentric[q][m] * piece.corner[m][k];
-      const Vec3 y = point_of(l, a, b, c);
-      const Vec3 r = x - map.point(y);
-      const double psi = blend_weight(r.squaredNorm(), inv_rho2);
-      if (psi == 0.0) continue;
-      const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
-      const double w = map.weight(y, rule.weights[q] * area) * psi;
-      for (int k = 0; k < 3; ++k) add_scaled(out[k], w * l[k], g);
-    }
-  }
-}
-
 // The in-plane case: x within 1e-10 diameters of T's plane and inside T (to 1e-12 in barycentric
 // coordinates); then p is x projected on the plane and lp its barycentric coordinates.
 bool in_plane_inside(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, Vec3& p, Bary& lp) {
@@ -320,9 +237,10 @@ Vec3 polar_subtriangle_apply(const Vec3& p, const Vec3& q1, const Vec3& q2, cons
   return u;
 }
 
-// The subdivision of adaptive() for a linear density: calls leaf(p0, p1, p2, f0, f1, f2, area) for
-// every accepted piece; pieces carry their corner positions and densities, so the 7 points of a
-// piece are convex combinations of its corners.
+// The near-element subdivision: T is split into four at its edge midpoints, recursively, until
+// every piece satisfies |x - centroid| >= ratio * diameter (or max depth); calls
+// leaf(p0, p1, p2, f0, f1, f2, area) for every accepted piece. Pieces carry their corner positions
+// and linear densities, so the 7 points of a piece are convex combinations of its corners.
 template <class Leaf>
 void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                              const Vec3& fa, const Vec3& fb, const Vec3& fc,
@@ -333,6 +251,7 @@ void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const 
     int depth;
     double scale;  // 4^-depth, the piece's area (and squared diameter) over the parent's
   };
+  // Depth-first: at most 3 pieces wait per level, so the stack is bounded without allocation.
   constexpr int kMaxDepth = 30;
   std::array<Piece, 3 * kMaxDepth + 4> stack;
   const int max_depth = std::min(options.max_subdivision_depth, kMaxDepth);
@@ -363,6 +282,31 @@ void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const 
     }
     leaf(p0, p1, p2, piece.f[0], piece.f[1], piece.f[2], parent_area * piece.scale);
   }
+}
+
+// The blocks B_k of the subdivided element: the pieces of for_each_adaptive_piece with the
+// barycentric coordinates carried as the "density" (corner values e_0, e_1, e_2), so that the
+// interpolated value at a quadrature point is (lambda_0, lambda_1, lambda_2) there; blocks and
+// apply forms therefore subdivide identically.
+void adaptive(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
+              const ElementQuadratureOptions& options, double inv_rho2, const ElementMap& map,
+              ElementBlocks& out) {
+  const TriangleRule7& rule = radon_rule7();
+  for_each_adaptive_piece(x, a, b, c, Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), options, map,
+                          [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& l0,
+                              const Vec3& l1, const Vec3& l2, double area) {
+    for (int q = 0; q < 7; ++q) {
+      const auto& l = rule.barycentric[q];
+      const Vec3 y = l[0] * p0 + l[1] * p1 + l[2] * p2;
+      const Vec3 r = x - map.point(y);
+      const double psi = blend_weight(r.squaredNorm(), inv_rho2);
+      if (psi == 0.0) continue;
+      const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
+      const Vec3 lambda = l[0] * l0 + l[1] * l1 + l[2] * l2;
+      const double w = map.weight(y, rule.weights[q] * area) * psi;
+      for (int k = 0; k < 3; ++k) add_scaled(out[k], w * lambda[k], g);
+    }
+  });
 }
 
 // adaptive() applied to the density, kernel evaluated here (scalar).
@@ -485,17 +429,15 @@ Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& 
   if (on_patch_inside(x, a, b, c, map, p, lp))
     return in_plane_apply(x, p, lp, a, b, c, fa, fb, fc, options.angular_points,
                           inverse_square(blend_radius), map);
-  const std::array<RadonForm, 7>& forms = radon_forms();
+  const TriangleRule7& rule = radon_rule7();
   for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
                           [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,
                               const Vec3& f1, const Vec3& f2, double area) {
-    const Vec3* corner[3] = {&p0, &p1, &p2};
-    const Vec3* density[3] = {&f0, &f1, &f2};
-    const Vec3 p_sum = p0 + p1 + p2, f_sum = f0 + f1 + f2;
-    for (const RadonForm& r : forms) {
-      const Vec3 y = r.common * p_sum + r.extra * *corner[r.k];
+    for (int q = 0; q < 7; ++q) {
+      const auto& l = rule.barycentric[q];
+      const Vec3 y = l[0] * p0 + l[1] * p1 + l[2] * p2;
       const Vec3 at = map.point(y);
-      const Vec3 f = map.weight(y, r.weight * area) * (r.common * f_sum + r.extra * *density[r.k]);
+      const Vec3 f = map.weight(y, rule.weights[q] * area) * (l[0] * f0 + l[1] * f1 + l[2] * f2);
       points.push(at.x(), at.y(), at.z(), f.x(), f.y(), f.z());
     }
   });

@@ -273,7 +273,7 @@ void for_each_near_correction(const Workspace& w, const Eigen::Matrix3Xi& tri,
         const Eigen::Index i = 7 * e + q;
         const Vec3 r = x - Vec3(w.qx[i], w.qy[i], w.qz[i]);
         const double psi = blend_weight(r.squaredNorm(), inv_rho2);
-        if (r.squaredNorm() == 0.0 || psi == 0.0) continue;
+        if (r.squaredNorm() <= w.coincident_radius2 || psi == 0.0) continue;
         const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
         for (int k = 0; k < 3; ++k)
           for (int m = 0; m < 6; ++m) blocks[k][m] -= rule.barycentric[q][k] * w.qw[i] * psi * g[m];
@@ -437,6 +437,28 @@ SingleLayerOperator::SurfacePoints SingleLayerOperator::surface_points(
   return out;
 }
 
+// The vertex-rule far field of flat elements as a matrix, column block by column block
+// (contiguous writes): block (i, j) = A_j G(x_i - y_j) / (8 pi), zero for coincident points.
+void SingleLayerOperator::assemble_vertex_far_field(const Eigen::Matrix3Xd& source_nodes,
+                                                    Eigen::MatrixXd& k_mat) const {
+  const Workspace& w = *work_;
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index j = 0; j < node_count_; ++j) {
+    const Vec3 y = source_nodes.col(j);
+    const double s = kInv8Pi * w.nodal_area[j];
+    for (Eigen::Index i = 0; i < node_count_; ++i) {
+      const Vec3 r = source_nodes.col(i) - y;
+      if (i == j || r.squaredNorm() == 0.0) {
+        k_mat.block<3, 3>(3 * i, 3 * j).setZero();
+        continue;
+      }
+      const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
+      k_mat.block<3, 3>(3 * i, 3 * j) << s * g[0], s * g[1], s * g[2], s * g[1], s * g[3],
+          s * g[4], s * g[2], s * g[4], s * g[5];
+    }
+  }
+}
+
 // The 7-point far rule of curved elements as a matrix: row block i, column block of node
 // (k, e) += lambda_k(y_q) w_q dS G(x_i - y_q) / (8 pi), row blocks split over threads.
 void SingleLayerOperator::assemble_curved_far_field(const Eigen::Matrix3Xd& source_nodes,
@@ -451,7 +473,7 @@ void SingleLayerOperator::assemble_curved_far_field(const Eigen::Matrix3Xd& sour
       for (int q = 0; q < 7; ++q) {
         const Eigen::Index p = 7 * e + q;
         const Vec3 r = x - Vec3(w.qx[p], w.qy[p], w.qz[p]);
-        if (r.squaredNorm() == 0.0) continue;
+        if (r.squaredNorm() <= w.coincident_radius2) continue;  // as the apply far field
         const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
         Mat3 m;
         m << g[0], g[1], g[2], g[1], g[3], g[4], g[2], g[4], g[5];
@@ -469,26 +491,10 @@ Eigen::MatrixXd SingleLayerOperator::assemble_self(const Eigen::Matrix3Xd& sourc
   const Workspace& w = *work_;
   const Eigen::Index n = node_count_;
   Eigen::MatrixXd k_mat(3 * n, 3 * n);
-  if (w.sphere) {
+  if (w.sphere)
     assemble_curved_far_field(source_nodes, k_mat);
-  } else {
-  // Far field (vertex rule), column block by column block: contiguous writes.
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const Vec3 y = source_nodes.col(j);
-    const double s = kInv8Pi * w.nodal_area[j];
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const Vec3 r = source_nodes.col(i) - y;
-      if (i == j || r.squaredNorm() == 0.0) {
-        k_mat.block<3, 3>(3 * i, 3 * j).setZero();
-        continue;
-      }
-      const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
-      k_mat.block<3, 3>(3 * i, 3 * j) << s * g[0], s * g[1], s * g[2], s * g[1], s * g[3],
-          s * g[4], s * g[2], s * g[4], s * g[5];
-    }
-  }
-  }
+  else
+    assemble_vertex_far_field(source_nodes, k_mat);
   // Near corrections: row block by row block (each thread owns its rows).
 #pragma omp parallel for schedule(dynamic, 16)
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -91,6 +91,7 @@ class SingleLayerOperator {
   struct Workspace;
   void prepare(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
   void check_nodes(const Eigen::Matrix3Xd& source_nodes) const;
+  void assemble_vertex_far_field(const Eigen::Matrix3Xd& source_nodes, Eigen::MatrixXd& k_mat) const;
   void assemble_curved_far_field(const Eigen::Matrix3Xd& source_nodes, Eigen::MatrixXd& k_mat) const;
   // Shared driver of apply_self (self: targets are the source nodes) and apply_to_points.
   void evaluate(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd& density,
