@@ -284,37 +284,14 @@ void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const 
   }
 }
 
-// The blocks B_k of the subdivided element: the pieces of for_each_adaptive_piece with the
-// barycentric coordinates carried as the "density" (corner values e_0, e_1, e_2), so that the
-// interpolated value at a quadrature point is (lambda_0, lambda_1, lambda_2) there; blocks and
-// apply forms therefore subdivide identically.
-void adaptive(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
-              const ElementQuadratureOptions& options, double inv_rho2, const ElementMap& map,
-              ElementBlocks& out) {
+// Every Radon point of the accepted pieces where psi > 0: visit(r, w, f) with r = x - P(y), w its
+// blended weight psi w_q dS and f the density interpolated there.
+template <class Visit>
+void for_each_near_point(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
+                         const Vec3& fa, const Vec3& fb, const Vec3& fc,
+                         const ElementQuadratureOptions& options, double inv_rho2,
+                         const ElementMap& map, Visit&& visit) {
   const TriangleRule7& rule = radon_rule7();
-  for_each_adaptive_piece(x, a, b, c, Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), options, map,
-                          [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& l0,
-                              const Vec3& l1, const Vec3& l2, double area) {
-    for (int q = 0; q < 7; ++q) {
-      const auto& l = rule.barycentric[q];
-      const Vec3 y = l[0] * p0 + l[1] * p1 + l[2] * p2;
-      const Vec3 r = x - map.point(y);
-      const double psi = blend_weight(r.squaredNorm(), inv_rho2);
-      if (psi == 0.0) continue;
-      const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
-      const Vec3 lambda = l[0] * l0 + l[1] * l1 + l[2] * l2;
-      const double w = map.weight(y, rule.weights[q] * area) * psi;
-      for (int k = 0; k < 3; ++k) add_scaled(out[k], w * lambda[k], g);
-    }
-  });
-}
-
-// adaptive() applied to the density, kernel evaluated here (scalar).
-Vec3 adaptive_apply(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& fa,
-                    const Vec3& fb, const Vec3& fc, const ElementQuadratureOptions& options,
-                    double inv_rho2, const ElementMap& map) {
-  const TriangleRule7& rule = radon_rule7();
-  Vec3 u = Vec3::Zero();
   for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
                           [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,
                               const Vec3& f1, const Vec3& f2, double area) {
@@ -324,10 +301,33 @@ Vec3 adaptive_apply(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, 
       const Vec3 r = x - map.point(y);
       const double psi = blend_weight(r.squaredNorm(), inv_rho2);
       if (psi == 0.0) continue;
-      const Vec3 f = l[0] * f0 + l[1] * f1 + l[2] * f2;
-      const auto g = stokeslet_apply(r.x(), r.y(), r.z(), f.x(), f.y(), f.z());
-      u += (map.weight(y, rule.weights[q] * area) * psi) * Vec3(g[0], g[1], g[2]);
+      visit(r, map.weight(y, rule.weights[q] * area) * psi, Vec3(l[0] * f0 + l[1] * f1 + l[2] * f2));
     }
+  });
+}
+
+// The blocks B_k of the subdivided element: the barycentric coordinates are carried as the
+// "density" (corner values e_0, e_1, e_2), so its interpolated value at a point is
+// (lambda_0, lambda_1, lambda_2) there, and blocks and apply forms subdivide identically.
+void adaptive(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
+              const ElementQuadratureOptions& options, double inv_rho2, const ElementMap& map,
+              ElementBlocks& out) {
+  for_each_near_point(x, a, b, c, Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), options, inv_rho2,
+                      map, [&](const Vec3& r, double w, const Vec3& lambda) {
+    const Sym3<double> g = stokeslet(r.x(), r.y(), r.z());
+    for (int k = 0; k < 3; ++k) add_scaled(out[k], w * lambda[k], g);
+  });
+}
+
+// adaptive() applied to the density, kernel evaluated here (scalar).
+Vec3 adaptive_apply(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& fa,
+                    const Vec3& fb, const Vec3& fc, const ElementQuadratureOptions& options,
+                    double inv_rho2, const ElementMap& map) {
+  Vec3 u = Vec3::Zero();
+  for_each_near_point(x, a, b, c, fa, fb, fc, options, inv_rho2, map,
+                      [&](const Vec3& r, double w, const Vec3& f) {
+    const auto g = stokeslet_apply(r.x(), r.y(), r.z(), f.x(), f.y(), f.z());
+    u += w * Vec3(g[0], g[1], g[2]);
   });
   return u;
 }
