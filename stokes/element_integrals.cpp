@@ -241,47 +241,51 @@ Vec3 polar_subtriangle_apply(const Vec3& p, const Vec3& q1, const Vec3& q2, cons
 // every piece satisfies |x - centroid| >= ratio * diameter (or max depth); calls
 // leaf(p0, p1, p2, f0, f1, f2, area) for every accepted piece. Pieces carry their corner positions
 // and linear densities, so the 7 points of a piece are convex combinations of its corners.
+struct AdaptiveContext {
+  const Vec3& x;
+  const ElementMap& map;
+  double ratio2, parent_diam2, parent_area;
+  int max_depth;
+};
+
+// Recursion, not an explicit stack of pieces: popping a 152-byte piece that was just pushed in
+// mixed-width stores stalled on store forwarding (a quarter of the near field's time, perf). The
+// children are visited last to first, the order of the former stack.
+template <class Leaf>
+void subdivide_piece(const AdaptiveContext& ctx, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                     const Vec3& f0, const Vec3& f1, const Vec3& f2, int depth, double scale,
+                     Leaf& leaf) {
+  // Midpoint subdivision makes four copies of the parent at half its size, so a piece's diameter
+  // and area follow from its depth: scale = 4^-depth.
+  const double dist2 = (ctx.x - ctx.map.point((p0 + p1 + p2) / 3.0)).squaredNorm();
+  if (!(dist2 < ctx.ratio2 * (ctx.parent_diam2 * scale)) || depth >= ctx.max_depth) {
+    leaf(p0, p1, p2, f0, f1, f2, ctx.parent_area * scale);
+    return;
+  }
+  const Vec3 m01 = 0.5 * (p0 + p1), m12 = 0.5 * (p1 + p2), m20 = 0.5 * (p2 + p0);
+  const Vec3 g01 = 0.5 * (f0 + f1), g12 = 0.5 * (f1 + f2), g20 = 0.5 * (f2 + f0);
+  const int d = depth + 1;
+  const double q = 0.25 * scale;
+  subdivide_piece(ctx, m12, m20, m01, g12, g20, g01, d, q, leaf);
+  subdivide_piece(ctx, m20, m12, p2, g20, g12, f2, d, q, leaf);
+  subdivide_piece(ctx, m01, p1, m12, g01, f1, g12, d, q, leaf);
+  subdivide_piece(ctx, p0, m01, m20, f0, g01, g20, d, q, leaf);
+}
+
 template <class Leaf>
 void for_each_adaptive_piece(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                              const Vec3& fa, const Vec3& fb, const Vec3& fc,
                              const ElementQuadratureOptions& options, const ElementMap& map,
                              Leaf&& leaf) {
-  struct Piece {
-    Vec3 p[3], f[3];
-    int depth;
-    double scale;  // 4^-depth, the piece's area (and squared diameter) over the parent's
-  };
-  // Depth-first: at most 3 pieces wait per level, so the stack is bounded without allocation.
   constexpr int kMaxDepth = 30;
-  std::array<Piece, 3 * kMaxDepth + 4> stack;
-  const int max_depth = std::min(options.max_subdivision_depth, kMaxDepth);
-  const double parent_area = 0.5 * (b - a).cross(c - a).norm();
-  const double ratio2 = options.subdivision_ratio * options.subdivision_ratio;
-  // Midpoint subdivision makes four copies of the parent at half its size, so a piece's diameter
-  // follows from its depth.
-  const double parent_diam2 =
-      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-  int top = 0;
-  stack[top++] = {{a, b, c}, {fa, fb, fc}, 0, 1.0};
-  while (top > 0) {
-    const Piece piece = stack[--top];
-    const Vec3 &p0 = piece.p[0], &p1 = piece.p[1], &p2 = piece.p[2];
-    const double diam2 = parent_diam2 * piece.scale;
-    const double dist2 = (x - map.point((p0 + p1 + p2) / 3.0)).squaredNorm();
-    if (dist2 < ratio2 * diam2 && piece.depth < max_depth) {
-      const Vec3 m01 = 0.5 * (p0 + p1), m12 = 0.5 * (p1 + p2), m20 = 0.5 * (p2 + p0);
-      const Vec3 g01 = 0.5 * (piece.f[0] + piece.f[1]), g12 = 0.5 * (piece.f[1] + piece.f[2]),
-                 g20 = 0.5 * (piece.f[2] + piece.f[0]);
-      const int d = piece.depth + 1;
-      const double q = 0.25 * piece.scale;
-      stack[top++] = {{p0, m01, m20}, {piece.f[0], g01, g20}, d, q};
-      stack[top++] = {{m01, p1, m12}, {g01, piece.f[1], g12}, d, q};
-      stack[top++] = {{m20, m12, p2}, {g20, g12, piece.f[2]}, d, q};
-      stack[top++] = {{m12, m20, m01}, {g12, g20, g01}, d, q};
-      continue;
-    }
-    leaf(p0, p1, p2, piece.f[0], piece.f[1], piece.f[2], parent_area * piece.scale);
-  }
+  const AdaptiveContext ctx{
+      x,
+      map,
+      options.subdivision_ratio * options.subdivision_ratio,
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()}),
+      0.5 * (b - a).cross(c - a).norm(),
+      std::min(options.max_subdivision_depth, kMaxDepth)};
+  subdivide_piece(ctx, a, b, c, fa, fb, fc, 0, 1.0, leaf);
 }
 
 // Every Radon point of the accepted pieces where psi > 0: visit(r, w, f) with r = x - P(y), w its
