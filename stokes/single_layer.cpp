@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -20,6 +21,10 @@ namespace capsflow {
 namespace {
 
 constexpr double kInv8Pi = 1.0 / (8.0 * std::numbers::pi);
+// Cells of the blended point set per largest blending radius: finer cells fit the scanned block
+// (2 halo + 1 cells wide) closer to a target's ball, at more (shorter) runs per target.
+constexpr int kPointCellsPerRadius = 4;
+constexpr int kMaxPointRuns = (2 * kPointCellsPerRadius + 1) * (2 * kPointCellsPerRadius + 1);
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
@@ -70,13 +75,20 @@ struct SingleLayerOperator::Workspace {
   Eigen::VectorXd longest_edge;
   ElementGrid grid;           // element centroids, cell size rho + longest edge (assemble_self)
   ElementGrid node_grid;      // nodes, cell size rho
-  // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max, to find the
-  // elements that need an accurate integral (the target's own and the close ones);
+  // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max / 2 (a target
+  // scans 5 x 5 x 5 cells), to find the elements that need an accurate integral (the target's own
+  // and the close ones);
   ElementGrid close_grid;
   // and the blended point set of near_field.hpp (7 M quadrature points, then N nodes with
-  // negated weights) with cell size rho / 2, its SoA copy sorted by cell, padded by one vector.
+  // negated weights) with cell size rho_max / kPointCellsPerRadius, its SoA copy sorted by cell,
+  // padded by one vector. A target scans the cells within its own rho (point_halo), so targets
+  // with small elements (the spheroid's poles) do not scan the largest elements' ball.
   Eigen::Matrix3Xd near_points;
   ElementGrid point_grid;
+  int point_halo(double rho) const {
+    return std::clamp(static_cast<int>(std::ceil(kPointCellsPerRadius * rho / far_blend_radius)), 1,
+                      kPointCellsPerRadius);
+  }
   std::vector<double> px, py, pz, pfx, pfy, pfz;
   std::vector<float> mixed_scratch;  // float sources of the mixed-precision far field
   std::vector<PointBuffer> close_points;  // per OpenMP thread: the adaptive points of one target
@@ -211,17 +223,17 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
   }
   if (!density) return;
   const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
-  w.close_grid.build(w.centroids, ratio * w.h_max);
+  w.close_grid.build(w.centroids, 0.5 * ratio * w.h_max);
   // Curved elements: the far field already is the 7-point rule, so its local part needs no
   // correction beyond the close elements' (evaluate).
   if (sphere) return;
   // The blended point set of the apply calls: the elements' 7 points with w_q A_e f(y_q) and the
-  // nodes with -A_j f_j, sorted by cells of size rho_max / 2 (a target scans 5 x 5 x 5 cells).
+  // nodes with -A_j f_j, sorted by cells of size rho_max / kPointCellsPerRadius.
   const Eigen::Index p_count = 7 * m + n;
   w.near_points.resize(3, p_count);
   for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
   w.near_points.rightCols(n) = nodes;
-  w.point_grid.build(w.near_points, 0.5 * w.far_blend_radius);
+  w.point_grid.build(w.near_points, w.far_blend_radius / kPointCellsPerRadius);
   constexpr int kPad = 8;  // one vector of the widest target
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
@@ -256,7 +268,7 @@ void for_each_near_correction(const Workspace& w, const Eigen::Matrix3Xi& tri,
                               const ElementQuadratureOptions& quad, Sink&& sink) {
   const double rho = w.blend_radius(self_node);
   const double inv_rho2 = 1.0 / (rho * rho);
-  w.grid.for_each_candidate(x, [&](int e) {
+  w.grid.for_each_candidate(x, 1, [&](int e) {
     const double reach = rho + std::sqrt(w.diameter2[e]);
     if ((x - w.centroids.col(e)).squaredNorm() >= reach * reach) return;
     const Vec3 a = nodes.col(tri(0, e)), b = nodes.col(tri(1, e)), c = nodes.col(tri(2, e));
@@ -333,6 +345,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     for (PointBuffer& b : w.close_points) b.reserve(4096);
   }
   const double ratio2 = options_.quadrature.subdivision_ratio * options_.quadrature.subdivision_ratio;
+  const double close2 = std::max(1.0, ratio2);
   const BlendedPoints points{w.px.data(), w.py.data(), w.pz.data(),
                              w.pfx.data(), w.pfy.data(), w.pfz.data()};
 #pragma omp parallel for schedule(dynamic, 16)
@@ -345,7 +358,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     Eigen::Index scale_node = self_node;
     if (!self) {
       double best = w.far_blend_radius * w.far_blend_radius;
-      w.node_grid.for_each_candidate(x, [&](int j) {
+      w.node_grid.for_each_candidate(x, 1, [&](int j) {
         const double d2 = (x - Vec3(w.sx[j], w.sy[j], w.sz[j])).squaredNorm();
         if (d2 < best) best = d2, scale_node = j;
         if (d2 == 0.0) self_node = j;
@@ -357,9 +370,10 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     // vectorised sum over the points within rho (near_field.hpp).
     Vec3 acc(w.ux[t], w.uy[t], w.uz[t]);
     if (!w.sphere) {
-      std::array<PointRange, 25> ranges;
+      std::array<PointRange, kMaxPointRuns> ranges;
       int range_count = 0;
-      w.point_grid.for_each_run(x, 2, [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
+      w.point_grid.for_each_run(x, w.point_halo(rho),
+                                [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
       const std::array<double, 3> local =
           blended_point_sum(points, ranges.data(), range_count, x.x(), x.y(), x.z(), inv_rho2);
       acc += Vec3(local[0], local[1], local[2]);
@@ -369,9 +383,12 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     // parts (negated weights) are summed in one vectorised pass.
     PointBuffer& close = w.close_points[omp_get_thread_num()];
     close.clear();
-    w.close_grid.for_each_candidate(x, [&](int e) {
+    w.close_grid.for_each_candidate(x, 2, [&](int e) {
       const double d2 = (x - w.centroids.col(e)).squaredNorm();
-      const double reach = rho + std::sqrt(w.diameter2[e]);
+      // Neither close nor containing the target (its vertices lie within one diameter of the
+      // centroid): the common case, decided first.
+      if (d2 >= close2 * w.diameter2[e]) return;
+      const double reach = rho + w.longest_edge[e];
       if (d2 >= reach * reach) return;
       const int k_self = triangles_(0, e) == self_node   ? 0
                          : triangles_(1, e) == self_node ? 1
