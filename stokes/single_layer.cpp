@@ -79,6 +79,9 @@ struct SingleLayerOperator::Workspace {
   // scans 5 x 5 x 5 cells), to find the elements that need an accurate integral (the target's own
   // and the close ones);
   ElementGrid close_grid;
+  // Its centroids and squared diameters copied in cell order, so that the search, which rejects
+  // almost every candidate, reads them sequentially.
+  std::vector<double> cx, cy, cz, cdiam2;
   // and the blended point set of near_field.hpp (7 M quadrature points, then N nodes with
   // negated weights) with cell size rho_max / kPointCellsPerRadius, its SoA copy sorted by cell,
   // padded by one vector. A target scans the cells within its own rho (point_halo), so targets
@@ -224,6 +227,12 @@ void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
   if (!density) return;
   const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
   w.close_grid.build(w.centroids, 0.5 * ratio * w.h_max);
+  for (auto* v : {&w.cx, &w.cy, &w.cz, &w.cdiam2}) v->resize(m);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const int e = w.close_grid.items()[k];
+    w.cx[k] = w.centroids(0, e), w.cy[k] = w.centroids(1, e), w.cz[k] = w.centroids(2, e);
+    w.cdiam2[k] = w.diameter2[e];
+  }
   // Curved elements: the far field already is the 7-point rule, so its local part needs no
   // correction beyond the close elements' (evaluate).
   if (sphere) return;
@@ -383,11 +392,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     // parts (negated weights) are summed in one vectorised pass.
     PointBuffer& close = w.close_points[omp_get_thread_num()];
     close.clear();
-    w.close_grid.for_each_candidate(x, 2, [&](int e) {
-      const double d2 = (x - w.centroids.col(e)).squaredNorm();
-      // Neither close nor containing the target (its vertices lie within one diameter of the
-      // centroid): the common case, decided first.
-      if (d2 >= close2 * w.diameter2[e]) return;
+    const auto close_element = [&](int e, double d2) {
       const double reach = rho + w.longest_edge[e];
       if (d2 >= reach * reach) return;
       const int k_self = triangles_(0, e) == self_node   ? 0
@@ -406,6 +411,15 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
                                                             w.curved());
       for (Eigen::Index i = 7 * e; i < 7 * e + 7; ++i)
         close.push(w.qx[i], w.qy[i], w.qz[i], -w.qfx[i], -w.qfy[i], -w.qfz[i]);
+    };
+    w.close_grid.for_each_run(x, 2, [&](int begin, int end) {
+      for (int k = begin; k < end; ++k) {
+        const double dx = x.x() - w.cx[k], dy = x.y() - w.cy[k], dz = x.z() - w.cz[k];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        // Neither close nor containing the target (its vertices lie within one diameter of the
+        // centroid): the common case, decided first.
+        if (d2 < close2 * w.cdiam2[k]) close_element(w.close_grid.items()[k], d2);
+      }
     });
     if (close.size() > 0) {
       const PointRange all{0, close.size()};
