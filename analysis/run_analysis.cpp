@@ -76,7 +76,9 @@ void write_ensemble_json(JsonWriter& json, const EnsembleAnalysis& a) {
     if (r.velocity) json.field("velocity", std::vector<double>(r.velocity->begin(), r.velocity->end()));
     json.end_object();
   }
-  json.end_array().key("statistics").begin_object();
+  json.end_array();
+  if (a.baseline) json.field("baseline_velocity", std::vector<double>(a.baseline->begin(), a.baseline->end()));
+  json.key("statistics").begin_object();
   for (int d = 0; d < 3; ++d) {
     json.key(kComponents[d]);
     write_stats_json(json, a.statistics[d]);
@@ -93,6 +95,15 @@ std::string stats_csv(const std::optional<BoxPlotStats>& s) {
 }
 
 const char* kStatsHeader = "n,median,q1,q3,whisker_low,whisker_high,mean,standard_error,outliers";
+
+void compute_statistics(EnsembleAnalysis& a) {
+  std::array<std::vector<double>, 3> samples;
+  for (const auto& r : a.realizations)
+    if (r.velocity && r.status == "completed")
+      for (int d = 0; d < 3; ++d) samples[d].push_back((*r.velocity)[d]);
+  for (int d = 0; d < 3; ++d)
+    a.statistics[d] = samples[d].empty() ? std::nullopt : std::optional(box_plot(samples[d]));
+}
 
 }  // namespace
 
@@ -120,19 +131,23 @@ EnsembleAnalysis analyze_ensemble(const fs::path& dir, double start, double end)
     if (item.is_directory() && item.path().filename().string().starts_with("realization_")) runs.push_back(item.path());
   std::sort(runs.begin(), runs.end());
   EnsembleAnalysis a;
-  std::array<std::vector<double>, 3> samples;
   for (const auto& run : runs) {
     RealizationVelocity r;
     r.directory = run.filename().string();
     r.status = read_status(run);
     if (fs::exists(run / "trajectory.csv")) r.velocity = analyze_run(run, start, end);
-    if (r.velocity && r.status == "completed")
-      for (int d = 0; d < 3; ++d) samples[d].push_back((*r.velocity)[d]);
     a.realizations.push_back(std::move(r));
   }
-  for (int d = 0; d < 3; ++d)
-    if (!samples[d].empty()) a.statistics[d] = box_plot(samples[d]);
+  compute_statistics(a);
   return a;
+}
+
+void subtract_baseline(EnsembleAnalysis& a, const std::array<double, 3>& baseline) {
+  for (auto& r : a.realizations)
+    if (r.velocity)
+      for (int d = 0; d < 3; ++d) (*r.velocity)[d] -= baseline[d];
+  a.baseline = baseline;
+  compute_statistics(a);
 }
 
 std::vector<SweepPoint> analyze_sweep(const fs::path& dir, double start, double end) {

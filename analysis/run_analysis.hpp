@@ -25,6 +25,8 @@ struct RealizationVelocity {
 struct EnsembleAnalysis {
   std::vector<RealizationVelocity> realizations;
   std::array<std::optional<BoxPlotStats>, 3> statistics;  // over realisations with a velocity
+  // Set by subtract_baseline: the velocity already subtracted from every realisation's.
+  std::optional<std::array<double, 3>> baseline;
 };
 
 struct SweepPoint {
@@ -40,6 +42,11 @@ std::optional<std::array<double, 3>> analyze_run(const std::filesystem::path& ru
                                                  double window_start, double window_end);
 EnsembleAnalysis analyze_ensemble(const std::filesystem::path& dir, double window_start, double window_end);
 std::vector<SweepPoint> analyze_sweep(const std::filesystem::path& dir, double window_start, double window_end);
+
+// Velocities relative to a reference run's (analyze_run of an unforced run with the same mesh, dt
+// and settings): removes the settling transient common to both, which biases fits over the
+// paper's window by up to 7.5e-4 at level 2 (docs/validation.md). Recomputes the statistics.
+void subtract_baseline(EnsembleAnalysis& a, const std::array<double, 3>& baseline);
 
 // Writes analysis.csv and analysis.json into dir and returns the JSON text.
 std::string write_ensemble_analysis(const std::filesystem::path& dir, const EnsembleAnalysis& a);

@@ -1,8 +1,11 @@
-// `capsflow analyze DIR [--window 15:50] [--json]`: migration velocities of a run, an ensemble or
-// a sweep (analysis/run_analysis.hpp); writes DIR/analysis.csv and DIR/analysis.json.
+// `capsflow analyze DIR [--window 15:50] [--baseline RUN] [--json]`: migration velocities of a run,
+// an ensemble or a sweep (analysis/run_analysis.hpp), optionally relative to an unforced run's;
+// writes DIR/analysis.csv and DIR/analysis.json.
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/run_analysis.hpp"
@@ -39,19 +42,37 @@ void register_analyze_command(CLI::App& app) {
   struct Arguments {
     std::string dir;
     std::string window = "15:50";
+    std::string baseline;
     bool json = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* cmd = app.add_subcommand("analyze", "Migration velocities of a run, ensemble or sweep folder");
   cmd->add_option("dir", args->dir, "Run, ensemble or sweep folder")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--window", args->window, "Least-squares window START:END in time")->capture_default_str();
+  cmd->add_option("--baseline", args->baseline,
+                  "Run folder of an unforced run (same mesh, dt, settings): velocities relative to its own")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--json", args->json, "Print the JSON result instead of the table");
   cmd->callback([args] {
     const auto [start, end] = parse_window(args->window);
+    std::optional<std::array<double, 3>> baseline;
+    if (!args->baseline.empty()) {
+      if (detect_folder_kind(args->baseline) != FolderKind::run)
+        throw std::invalid_argument("--baseline " + args->baseline + " is not a run folder (trajectory.csv)");
+      baseline = analyze_run(args->baseline, start, end);
+      if (!baseline)
+        throw std::runtime_error("--baseline " + args->baseline + ": fewer than 3 trajectory rows in the window " +
+                                 args->window);
+      if (!args->json)
+        std::printf("relative to %s: u = (%.6g, %.6g, %.6g) subtracted\n", args->baseline.c_str(), (*baseline)[0],
+                    (*baseline)[1], (*baseline)[2]);
+    }
     switch (detect_folder_kind(args->dir)) {
       case FolderKind::run: {
-        const auto u = analyze_run(args->dir, start, end);
+        auto u = analyze_run(args->dir, start, end);
         if (!u) throw std::runtime_error("fewer than 3 trajectory rows in the window " + args->window);
+        if (baseline)
+          for (int d = 0; d < 3; ++d) (*u)[d] -= (*baseline)[d];
         if (args->json) {
           std::printf("{\"migration_velocity\": [%.17g, %.17g, %.17g]}\n", (*u)[0], (*u)[1], (*u)[2]);
         } else {
@@ -60,7 +81,8 @@ void register_analyze_command(CLI::App& app) {
         break;
       }
       case FolderKind::ensemble: {
-        const EnsembleAnalysis a = analyze_ensemble(args->dir, start, end);
+        EnsembleAnalysis a = analyze_ensemble(args->dir, start, end);
+        if (baseline) subtract_baseline(a, *baseline);
         const std::string json = write_ensemble_analysis(args->dir, a);
         if (args->json) {
           std::printf("%s\n", json.c_str());
@@ -73,7 +95,9 @@ void register_analyze_command(CLI::App& app) {
         break;
       }
       case FolderKind::sweep: {
-        const auto points = analyze_sweep(args->dir, start, end);
+        auto points = analyze_sweep(args->dir, start, end);
+        if (baseline)
+          for (auto& p : points) subtract_baseline(p.ensemble, *baseline);
         const std::string json = write_sweep_analysis(args->dir, points);
         if (args->json) {
           std::printf("%s\n", json.c_str());

@@ -93,6 +93,20 @@ TEST_F(RunAnalysisTest, RecoversKnownSlopesAndEnsembleStatistics) {
   write_ensemble_analysis(dir_, a);
   EXPECT_TRUE(fs::exists(dir_ / "analysis.json"));
   EXPECT_TRUE(fs::exists(dir_ / "analysis.csv"));
+
+  // Relative to a reference run drifting at (0.001, 0, 0.0005): every slope and statistic shifts.
+  EnsembleAnalysis relative = a;
+  subtract_baseline(relative, {0.001, 0.0, 0.0005});
+  for (std::size_t k = 0; k < slopes.size(); ++k) {
+    EXPECT_NEAR((*relative.realizations[k].velocity)[2], slopes[k] - 0.0005, 1e-6);
+    EXPECT_NEAR((*relative.realizations[k].velocity)[0], 0.0, 1e-12);
+  }
+  EXPECT_NEAR(relative.statistics[2]->median, -0.0055, 1e-6);
+  EXPECT_NEAR(relative.statistics[2]->mean, z.mean - 0.0005, 1e-12);
+  EXPECT_NEAR(relative.statistics[0]->median, 0.0, 1e-12);
+  ASSERT_TRUE(relative.baseline);
+  const std::string json = write_ensemble_analysis(dir_, relative);
+  EXPECT_NE(json.find("\"baseline_velocity\""), std::string::npos);
 }
 
 }  // namespace
