@@ -17,15 +17,15 @@ class ElementGrid {
   // centroids: 3 x M; cell_size > 0.
   void build(const Eigen::Matrix3Xd& centroids, double cell_size);
 
-  // Calls visit(e) for every item in the (2 halo + 1)^3 block of cells around x, in a fixed order
-  // (cells lexicographically, items by index), so callers' sums are reproducible.
+  // Calls visit(e) for every item in the 3x3x3 block of cells around x, in a fixed order (cells
+  // lexicographically, items by index), so callers' sums are reproducible.
   template <class Visitor>
-  void for_each_candidate(const Vec3& x, int halo, Visitor&& visit) const {
+  void for_each_candidate(const Vec3& x, Visitor&& visit) const {
     std::array<long, 3> lo{}, hi{};
     for (int d = 0; d < 3; ++d) {
       const long c = static_cast<long>(std::floor((x[d] - origin_[d]) / cell_size_));
-      lo[d] = std::max(0L, c - halo);
-      hi[d] = std::min(dims_[d] - 1, c + halo);
+      lo[d] = std::max(0L, c - 1);
+      hi[d] = std::min(dims_[d] - 1, c + 1);
       if (lo[d] > hi[d]) return;
     }
     for (long i = lo[0]; i <= hi[0]; ++i)

@@ -249,7 +249,7 @@ struct AdaptiveContext {
 };
 
 // Recursion, not an explicit stack of pieces: popping a 152-byte piece that was just pushed in
-// mixed-width stores stalled on store forwarding (a quarter of the near field's time, perf). The
+// mixed-width stores stalled on store forwarding (perf; 13 % of apply_self's time at level 4). The
 // children are visited last to first, the order of the former stack.
 template <class Leaf>
 void subdivide_piece(const AdaptiveContext& ctx, const Vec3& p0, const Vec3& p1, const Vec3& p2,

@@ -77,10 +77,9 @@ struct SingleLayerOperator::Workspace {
   ElementGrid node_grid;      // nodes, cell size rho
   // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max / 2 (a target
   // scans 5 x 5 x 5 cells), to find the elements that need an accurate integral (the target's own
-  // and the close ones);
+  // and the close ones), with the centroids and squared diameters copied in cell order (the search
+  // rejects almost every candidate, so it reads them sequentially);
   ElementGrid close_grid;
-  // Its centroids and squared diameters copied in cell order, so that the search, which rejects
-  // almost every candidate, reads them sequentially.
   std::vector<double> cx, cy, cz, cdiam2;
   // and the blended point set of near_field.hpp (7 M quadrature points, then N nodes with
   // negated weights) with cell size rho_max / kPointCellsPerRadius, its SoA copy sorted by cell,
@@ -277,7 +276,7 @@ void for_each_near_correction(const Workspace& w, const Eigen::Matrix3Xi& tri,
                               const ElementQuadratureOptions& quad, Sink&& sink) {
   const double rho = w.blend_radius(self_node);
   const double inv_rho2 = 1.0 / (rho * rho);
-  w.grid.for_each_candidate(x, 1, [&](int e) {
+  w.grid.for_each_candidate(x, [&](int e) {
     const double reach = rho + std::sqrt(w.diameter2[e]);
     if ((x - w.centroids.col(e)).squaredNorm() >= reach * reach) return;
     const Vec3 a = nodes.col(tri(0, e)), b = nodes.col(tri(1, e)), c = nodes.col(tri(2, e));
@@ -367,7 +366,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     Eigen::Index scale_node = self_node;
     if (!self) {
       double best = w.far_blend_radius * w.far_blend_radius;
-      w.node_grid.for_each_candidate(x, 1, [&](int j) {
+      w.node_grid.for_each_candidate(x, [&](int j) {
         const double d2 = (x - Vec3(w.sx[j], w.sy[j], w.sz[j])).squaredNorm();
         if (d2 < best) best = d2, scale_node = j;
         if (d2 == 0.0) self_node = j;
