@@ -78,6 +78,7 @@ def build_parser():
     p.add_argument("dirs", nargs="+", help="run or ensemble folders (e.g. 3D, A_z = 0, A_y = A_z = 0)")
     p.add_argument("--labels", nargs="+", help="one label per folder (default: from the forcing amplitude)")
     p.add_argument("--window", help="least-squares window START:END (default: each case's fit_window)")
+    p.add_argument("--baseline", help="unforced run folder (same mesh, dt, settings): plot z_c minus its z_c")
 
     p = add("fig2c", "Fig. 2c: z_c over a half period of sinusoidal forcing with the rigid-body V_z",
             "fig2c")
@@ -126,7 +127,7 @@ def main(argv=None):
             result = fig1.plot_fig1d(fig1.resolve_run(args.dir, args.realization), args.out, t_range,
                                      args.snapshots)
         elif args.figure == "fig2a":
-            result = fig2.plot_fig2a(args.dirs, args.out, args.labels, window)
+            result = fig2.plot_fig2a(args.dirs, args.out, args.labels, window, args.baseline)
         elif args.figure == "fig2c":
             result = fig2.plot_fig2c(args.dir, args.out, args.t0, args.period, args.rigid)
         else:

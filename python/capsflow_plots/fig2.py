@@ -3,7 +3,9 @@
 - 2a: z_c(t) of several runs or ensembles on one axes (the paper: 3D forcing, A_z = 0 and
   A_y = A_z = 0), each with its least-squares slope over the fit window. An ensemble is drawn as its
   realisations (thin) and their mean (bold); the slope is that of the mean, which equals the mean
-  of the realisations' slopes when they share their sample times.
+  of the realisations' slopes when they share their sample times. With a baseline (an unforced
+  run of the same mesh, dt and settings) every curve is z_c - z_c,unforced: at coarse meshes the
+  capsule is still settling during the fit window, and the difference removes that drift.
 - 2c: one half period of sinusoidal x forcing, alpha = A'_x cos(2 pi t / T): the half period in
   which the sphere moves from the centre to the right (+x) and back, i.e. from an upward zero
   crossing of x_r - x_c (found in the data, after the first period where possible). Red: the actual
@@ -58,14 +60,20 @@ def mean_z(runs):
     return t, zs, zs.mean(axis=0)
 
 
-def plot_fig2a(paths, out_prefix, labels=None, window=None):
+def plot_fig2a(paths, out_prefix, labels=None, window=None, baseline=None):
     if labels and len(labels) != len(paths):
         raise ValueError(f"{len(labels)} labels for {len(paths)} folders")
+    reference = run_data.read_trajectory(pathlib.Path(baseline)) if baseline else None
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     cases = []
     for i, path in enumerate(paths):
         runs = _case_runs(path)
         t, zs, z = mean_z(runs)
+        if reference is not None:
+            if t[-1] > reference["t"][-1] + 1e-9:
+                raise ValueError(f"{baseline} ends at t = {reference['t'][-1]:g}, before {path} ({t[-1]:g})")
+            z_ref = np.interp(t, reference["t"], reference["zc"])
+            zs, z = zs - z_ref, z - z_ref
         case_window = window or run_data.run_fit_window(runs[0])
         fit = run_data.fit_line(t, z, case_window)
         label = (labels[i] if labels else
@@ -83,11 +91,11 @@ def plot_fig2a(paths, out_prefix, labels=None, window=None):
         cases.append({"label": label, "path": str(path), "runs": len(runs),
                       "slope": fit[0] if fit else None, "window": tuple(case_window)})
     ax.set_xlabel("$t^*$")
-    ax.set_ylabel("$z_c^*$")
+    ax.set_ylabel("$z_c^* - z_{c,\\mathrm{unforced}}^*$" if baseline else "$z_c^*$")
     ax.set_title("(a) vertical position under different random forcing", fontsize=9)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    return {"cases": cases, "files": save_figure(fig, out_prefix)}
+    return {"cases": cases, "baseline": baseline, "files": save_figure(fig, out_prefix)}
 
 
 def half_period_start(t, displacement, period):

@@ -186,6 +186,21 @@ def test_fig2a_three_cases_with_labels_from_forcing(tmp_path):
     assert_images(r["files"])
 
 
+def test_fig2a_baseline_subtracts_the_unforced_drift(tmp_path):
+    # Forced run drifting at u + settling drift s, unforced run at s: the plotted slope is u.
+    forcing = {"type": "random", "amplitude": [10.0, 10.0, 0.0], "tau": 3.15e-3}
+    forced = synthetic.linear_run(tmp_path / "forced", (0, 0, 0.0002 + 0.0007), t_end=50,
+                                  fit_window=(15, 50), forcing=forcing)
+    unforced = synthetic.linear_run(tmp_path / "null", (0, 0, 0.0007), t_end=50, fit_window=(15, 50),
+                                    forcing={"type": "none"})
+    r = fig2.plot_fig2a([forced], tmp_path / "fig2a", baseline=unforced)
+    assert r["cases"][0]["slope"] == pytest.approx(0.0002, abs=1e-12)
+    assert_images(r["files"])
+    short = synthetic.linear_run(tmp_path / "short", (0, 0, 0.0007), t_end=20, forcing={"type": "none"})
+    with pytest.raises(ValueError, match="ends at"):
+        fig2.plot_fig2a([forced], tmp_path / "bad", baseline=short)
+
+
 def make_fig2c_run(root, with_rigid=True):
     # T = 1. Sphere displacement x_r - x_c = 0.1 sin(2 pi t): it moves right on [k, k + 1/2].
     # dz_c/dt = -0.03 on the positive lobes of sin(4 pi t), -0.01 on the negative ones, so over
