@@ -14,25 +14,36 @@ HWY_BEFORE_NAMESPACE();
 namespace capsflow::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// 1/sqrt(r2) for r2 > 0 in double. The estimate y0 (relative error d: 2^-14 from AVX-512's
-// vrsqrt14pd; elsewhere single precision's estimate, 2^-11, refined by one Newton step to ~2^-22)
-// is corrected with the series of (1 - e)^(-1/2), e = 1 - r2 y0^2 (~2 d):
-//   y = y0 (1 + e/2 + 3 e^2/8 + 5 e^3/16),  relative error 35/128 e^4 < 2^-53.
-// r2 = 0 gives inf or NaN: callers mask those lanes. The non-AVX-512 path demotes r2 to float, so
-// it needs r2 in the float range (~1e-38 .. 1e38), far beyond any mesh's squared distances.
+// 1/sqrt(r2) for r2 > 0 in double. The estimate y0 is corrected with the series of (1 - e)^(-1/2),
+// e = 1 - r2 y0^2 (about twice y0's relative error d):
+//   y = y0 (1 + e/2 + 3 e^2/8 + 5 e^3/16 [+ 35 e^4/128]),
+// with as many terms as the estimate needs for a truncation error below 2^-53:
+// - AVX-512: vrsqrt14pd, d <= 2^-14, terms to e^3 (error 35/128 e^4 < 2^-53.9);
+// - other x86 targets: single precision's vrsqrtps, d <= 1.5 2^-12 (Intel SDM), terms to e^4
+//   (error 63/256 e^5 < 2^-53.9), one operation fewer than a Newton step in float plus e^3;
+// - portable targets (bit-trick estimate, d ~ 2e-3): one Newton step in float (~2^-17), then e^3.
+// r2 = 0 gives inf or NaN: callers mask those lanes. The non-AVX-512 paths demote r2 to float, so
+// they need r2 in the float range (~1e-38 .. 1e38), far beyond any mesh's squared distances.
 template <class D>
 HWY_INLINE hn::Vec<D> rsqrt_f64(D d, hn::Vec<D> r2) {
 #if HWY_TARGET <= HWY_AVX3 && HWY_ARCH_X86
-  hn::Vec<D> y{_mm512_rsqrt14_pd(r2.raw)};
+  const hn::Vec<D> y{_mm512_rsqrt14_pd(r2.raw)};
+  constexpr bool kFourthOrder = false;
 #else
   const hn::Rebind<float, D> df;
   hn::Vec<D> y = hn::PromoteTo(d, hn::ApproximateReciprocalSqrt(hn::DemoteTo(df, r2)));
+#if HWY_ARCH_X86 && HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128
+  constexpr bool kFourthOrder = true;
+#else
   const hn::Vec<D> half_r2 = hn::Mul(r2, hn::Set(d, 0.5));
   y = hn::Mul(y, hn::NegMulAdd(half_r2, hn::Mul(y, y), hn::Set(d, 1.5)));
+  constexpr bool kFourthOrder = false;
+#endif
 #endif
   const hn::Vec<D> e = hn::NegMulAdd(r2, hn::Mul(y, y), hn::Set(d, 1.0));
-  const hn::Vec<D> p =
-      hn::MulAdd(hn::MulAdd(hn::Set(d, 5.0 / 16.0), e, hn::Set(d, 3.0 / 8.0)), e, hn::Set(d, 0.5));
+  hn::Vec<D> p = hn::Set(d, 5.0 / 16.0);
+  if constexpr (kFourthOrder) p = hn::MulAdd(hn::Set(d, 35.0 / 128.0), e, p);
+  p = hn::MulAdd(hn::MulAdd(p, e, hn::Set(d, 3.0 / 8.0)), e, hn::Set(d, 0.5));
   return hn::MulAdd(hn::Mul(y, e), p, y);
 }
 

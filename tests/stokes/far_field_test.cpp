@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <vector>
 
@@ -89,6 +90,44 @@ std::vector<std::int64_t> available_targets() {
 
 // Disables every target better than `target`, so dispatch picks it; DisableTargets(0) restores.
 void force_target(std::int64_t target) { hwy::DisableTargets(target - 1); }
+
+// One source, targets at distances 1e-3 .. 1e3 in random directions: no summation, so the error
+// is the pair kernel's own, whose reciprocal square root is an estimate corrected by a truncated
+// series (stokeslet_simd-inl.h). Against long double, each target's relative error stays at
+// round-off (measured 4.4e-16 .. 4.7e-16 at every target here); a series one term short on the
+// non-AVX-512 x86 targets (truncation 35/128 e^4 ~ 2^-44) gave 6.3e-14 there.
+TEST(FarField, PairKernelIsAtRoundOffAtEveryDispatchedInstructionSet) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> exponent(-3.0, 3.0);
+  const int n = 997;
+  std::vector<double> tx(n), ty(n), tz(n);
+  for (int t = 0; t < n; ++t) {
+    const Vec3 r = Vec3(normal(rng), normal(rng), normal(rng)).normalized() *
+                   std::pow(10.0, exponent(rng));
+    tx[t] = r.x(), ty[t] = r.y(), tz[t] = r.z();
+  }
+  const double sx = 0.0, sy = 0.0, sz = 0.0, wx = 0.3, wy = -1.1, wz = 0.7;
+  const PointStokesletSources source{&sx, &sy, &sz, &wx, &wy, &wz, 1};
+  for (std::int64_t target : available_targets()) {
+    force_target(target);
+    std::vector<double> ux(n), uy(n), uz(n);
+    stokeslet_point_sum(source, tx.data(), ty.data(), tz.data(), n, ux.data(), uy.data(), uz.data());
+    double worst = 0.0;
+    for (int t = 0; t < n; ++t) {
+      const long double rx = tx[t], ry = ty[t], rz = tz[t];
+      const long double d = std::sqrt(rx * rx + ry * ry + rz * rz);
+      const long double rw = (rx * wx + ry * wy + rz * wz) / (d * d * d);
+      const long double ex = wx / d + rx * rw, ey = wy / d + ry * rw, ez = wz / d + rz * rw;
+      const long double err = std::sqrt((ux[t] - ex) * (ux[t] - ex) + (uy[t] - ey) * (uy[t] - ey) +
+                                        (uz[t] - ez) * (uz[t] - ez));
+      worst = std::max(worst, static_cast<double>(err / std::sqrt(ex * ex + ey * ey + ez * ez)));
+    }
+    EXPECT_LT(worst, 2e-15) << hwy::TargetName(target);
+    std::printf("pair kernel, %s: worst relative error %.2e\n", hwy::TargetName(target), worst);
+  }
+  hwy::DisableTargets(0);
+}
 
 TEST(FarField, MatchesExactLoopAtEveryDispatchedInstructionSet) {
   const Cloud c = random_cloud(301, 7);  // 301: no multiple of any tile or work item
