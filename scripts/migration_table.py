@@ -12,42 +12,24 @@ Usage: scripts/migration_table.py ENSEMBLE_DIR... --baseline NULL_RUN [--window 
 """
 import argparse
 import csv
-import json
 import os
+import pathlib
 import sys
 
-import numpy as np
-
-
-def config_value(run, section, key):
-    section_now = None
-    with open(os.path.join(run, "config.toml")) as f:
-        for line in f:
-            line = line.strip()
-            if line.startswith("["):
-                section_now = line.strip("[]")
-            elif section_now == section and line.startswith(key + " "):
-                return line.split("=", 1)[1].strip()
-    raise KeyError(f"{section}.{key} not in {run}/config.toml")
-
-
-def z_slope(run, start, end):
-    with open(os.path.join(run, "trajectory.csv")) as f:
-        rows = list(csv.DictReader(f))
-    t = np.array([float(r["t"]) for r in rows])
-    z = np.array([float(r["zc"]) for r in rows])
-    sel = (t >= start) & (t <= end)
-    if sel.sum() < 3:
-        raise ValueError(f"{run}: fewer than 3 trajectory rows in [{start}, {end}]")
-    return np.polyfit(t[sel], z[sel], 1)[0]
+# The run-folder readers and the least-squares velocity of the figures (python/capsflow_plots).
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
+from capsflow_plots import run_data  # noqa: E402
 
 
 def completed(run):
-    try:
-        with open(os.path.join(run, "summary.json")) as f:
-            return json.load(f).get("status") == "completed"
-    except FileNotFoundError:
-        return False
+    return run_data.read_summary(run).get("status") == "completed"
+
+
+def z_velocity(run, window):
+    u = run_data.run_velocity(run, window)
+    if u is None:
+        raise ValueError(f"{run}: fewer than 3 trajectory rows in [{window[0]}, {window[1]}]")
+    return u[2]
 
 
 def main():
@@ -57,19 +39,18 @@ def main():
     p.add_argument("--window", default="15:50")
     p.add_argument("--out", required=True)
     args = p.parse_args()
-    start, end = (float(x) for x in args.window.split(":"))
+    window = run_data.parse_window(args.window)
     if not completed(args.baseline):
         sys.exit(f"error: baseline {args.baseline} is not a completed run")
-    u_base = z_slope(args.baseline, start, end)
+    u_base = z_velocity(args.baseline, window)
     rows = []
     for ensemble in args.ensembles:
-        for name in sorted(os.listdir(ensemble)):
-            run = os.path.join(ensemble, name)
-            if not name.startswith("realization_") or not completed(run):
+        for run in run_data.realization_dirs(ensemble):
+            if not completed(run):
                 continue
-            amplitude = json.loads(config_value(run, "forcing", "amplitude"))
-            tau = float(config_value(run, "forcing", "tau"))
-            rows.append((max(abs(a) for a in amplitude), tau, z_slope(run, start, end) - u_base, run))
+            forcing = run_data.read_config(run)["forcing"]
+            amplitude = max(abs(a) for a in forcing["amplitude"])
+            rows.append((amplitude, forcing["tau"], z_velocity(run, window) - u_base, run))
     if not rows:
         sys.exit("error: no completed realisations in " + ", ".join(args.ensembles))
     tmp = args.out + ".tmp"
@@ -79,7 +60,7 @@ def main():
         for a, tau, u, run in rows:
             w.writerow([f"{a:.10g}", f"{tau:.10g}", f"{u:.10g}", run])
     os.replace(tmp, args.out)
-    print(f"{len(rows)} realisations, baseline u_z = {u_base:.6g} over [{start}, {end}] -> {args.out}")
+    print(f"{len(rows)} realisations, baseline u_z = {u_base:.6g} over {list(window)} -> {args.out}")
 
 
 if __name__ == "__main__":
