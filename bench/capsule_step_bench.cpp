@@ -151,8 +151,15 @@ void MembraneFarField(benchmark::State& state) {
                         q.uy.data(), q.uz.data());
   });
 }
+// An apply with bitwise the same sources as the operator's last one skips its preparation
+// (single_layer.hpp). In a step the membrane's self-interaction and the sphere's traction are new
+// on every call, so those benchmarks flip the density's sign each time; the membrane -> sphere
+// apply follows the self-interaction with the same sources, so it is timed prepared.
 void MembraneSelf(benchmark::State& state) {
-  run_part(state, [](Parts& q) { q.membrane_op.apply_self(q.x, q.density, q.u_self); });
+  run_part(state, [](Parts& q) {
+    q.density = -q.density;
+    q.membrane_op.apply_self(q.x, q.density, q.u_self);
+  });
 }
 void MembraneToSphere(benchmark::State& state) {
   run_part(state, [](Parts& q) {
@@ -166,11 +173,13 @@ void SphereMobility(benchmark::State& state) {
 }
 void SphereToMembrane(benchmark::State& state) {
   run_part(state, [](Parts& q) {
+    q.traction = -q.traction;
     q.sphere_op.apply_to_points(q.body->nodes(), q.traction, q.x, q.u_sphere);
   });
 }
 void SphereToMembraneFlatSphere(benchmark::State& state) {
   run_part(state, [](Parts& q) {
+    q.traction = -q.traction;
     q.flat_sphere_op.apply_to_points(q.body->nodes(), q.traction, q.x, q.u_sphere);
   });
 }
@@ -183,6 +192,7 @@ void OperatorApply(benchmark::State& state) {
   Eigen::Matrix3Xd f = mesh.nodes, u;
   op.apply_self(mesh.nodes, f, u);
   for (auto _ : state) {
+    f = -f;  // new sources every call, as in a time step (MembraneSelf)
     op.apply_self(mesh.nodes, f, u);
     benchmark::DoNotOptimize(u.data());
   }

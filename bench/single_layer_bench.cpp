@@ -143,12 +143,15 @@ void Naive(benchmark::State& state) {
 void ApplySelf(benchmark::State& state) {
   const Problem p = make_problem(static_cast<int>(state.range(0)));
   const SingleLayerOperator op(p.mesh);
-  Eigen::Matrix3Xd u;
+  Eigen::Matrix3Xd u, density = p.density;
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads_of(state));
-  op.apply_self(p.mesh.nodes, p.density, u);  // warm-up: buffers sized once
+  op.apply_self(p.mesh.nodes, density, u);  // warm-up: buffers sized once
   for (auto _ : state) {
-    op.apply_self(p.mesh.nodes, p.density, u);
+    // New sources every call, as in a time step: an apply with the last call's sources would
+    // reuse its preparation (single_layer.hpp).
+    density = -density;
+    op.apply_self(p.mesh.nodes, density, u);
     benchmark::DoNotOptimize(u.data());
   }
   omp_set_num_threads(saved);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -28,6 +29,13 @@ constexpr int kMaxPointRuns = (2 * kPointCellsPerRadius + 1) * (2 * kPointCellsP
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
+}
+
+// Bitwise equality (not ==: -0.0 == 0.0, NaN != NaN), so that a reused preparation gives exactly
+// the results a fresh one would.
+bool same_bits(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
+  return a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 }  // namespace
@@ -98,6 +106,11 @@ struct SingleLayerOperator::Workspace {
   // apply calls, the weighted density w_q A_e f(y_q). Used for the near elements that need no
   // subdivision, which are most of them.
   std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz;
+  // The nodes and density the apply-call state above was prepared for: the capsule applies the
+  // membrane's operator twice per evaluation with the same sources (to its own nodes, then to the
+  // sphere's), and the second call reuses the first's preparation.
+  Eigen::Matrix3Xd prepared_nodes, prepared_density;
+  bool prepared_for_apply = false;
 
   // The far field's point sources: the nodes with A_j f_j (vertex rule) on flat elements; on
   // curved ones the elements' 7 points with w_q dS f(y_q), because the vertex rule on a curved
@@ -137,6 +150,21 @@ void SingleLayerOperator::check_nodes(const Eigen::Matrix3Xd& source_nodes) cons
 
 void SingleLayerOperator::prepare(const Eigen::Matrix3Xd& nodes,
                                   const Eigen::Matrix3Xd* density) const {
+  Workspace& w = *work_;
+  if (density && w.prepared_for_apply && same_bits(w.prepared_nodes, nodes) &&
+      same_bits(w.prepared_density, *density))
+    return;
+  w.prepared_for_apply = false;  // until build_workspace has completed (it throws on bad surfaces)
+  build_workspace(nodes, density);
+  if (density) {
+    w.prepared_nodes = nodes;
+    w.prepared_density = *density;
+    w.prepared_for_apply = true;
+  }
+}
+
+void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
+                                          const Eigen::Matrix3Xd* density) const {
   Workspace& w = *work_;
   const Eigen::Index n = node_count_, m = triangles_.cols();
   w.centroids.resize(3, m);

@@ -89,7 +89,10 @@ class SingleLayerOperator {
 
  private:
   struct Workspace;
+  // Builds the workspace for these sources (density: apply calls; nullptr: geometry only), or
+  // keeps it when an apply call comes with bitwise the same nodes and density as the last one.
   void prepare(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
+  void build_workspace(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
   void check_nodes(const Eigen::Matrix3Xd& source_nodes) const;
   void assemble_vertex_far_field(const Eigen::Matrix3Xd& source_nodes, Eigen::MatrixXd& k_mat) const;
   void assemble_curved_far_field(const Eigen::Matrix3Xd& source_nodes, Eigen::MatrixXd& k_mat) const;

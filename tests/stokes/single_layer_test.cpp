@@ -73,6 +73,41 @@ TEST(SingleLayer, RepeatedCallsGiveIdenticalResultsAfterTheSurfaceMoves) {
   EXPECT_GT((u_first - u_moved).norm(), 1e-3 * u_first.norm());
 }
 
+// The second apply with the same sources reuses the first's preparation (single_layer.hpp): it
+// must give bitwise what a fresh operator gives, and a small change of one density component or
+// one node must be seen.
+TEST(SingleLayer, ReusedPreparationMatchesAFreshOperatorAndSeesEveryChange) {
+  const SurfaceMesh mesh = prolate_spheroid(2, 3.0, Axis::z);
+  const SingleLayerOperator op(mesh);
+  Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
+  const Eigen::Matrix3Xd targets = 1.01 * mesh.nodes.leftCols(20);
+  Eigen::Matrix3Xd u_self, u_points, fresh;
+  op.apply_self(mesh.nodes, f, u_self);
+  op.apply_to_points(mesh.nodes, f, targets, u_points);
+  SingleLayerOperator(mesh).apply_to_points(mesh.nodes, f, targets, fresh);
+  EXPECT_TRUE((u_points.array() == fresh.array()).all());
+
+  const Eigen::Matrix3Xd before = u_points;
+  f(1, 7) += 1e-6;
+  op.apply_to_points(mesh.nodes, f, targets, u_points);
+  SingleLayerOperator(mesh).apply_to_points(mesh.nodes, f, targets, fresh);
+  EXPECT_FALSE((fresh.array() == before.array()).all());  // the change is visible at all
+  EXPECT_TRUE((u_points.array() == fresh.array()).all());
+
+  Eigen::Matrix3Xd moved = mesh.nodes;
+  moved(2, 3) += 1e-3;
+  op.apply_self(mesh.nodes, f, u_self);
+  op.apply_to_points(moved, f, targets, u_points);
+  SingleLayerOperator(mesh).apply_to_points(moved, f, targets, fresh);
+  EXPECT_TRUE((u_points.array() == fresh.array()).all());
+
+  // A geometry-only preparation in between (surface_points) must not leave a stale apply state.
+  op.apply_self(moved, f, u_self);
+  (void)op.surface_points(mesh.nodes);
+  op.apply_to_points(moved, f, targets, u_points);
+  EXPECT_TRUE((u_points.array() == fresh.array()).all());
+}
+
 TEST(SingleLayer, ApplyToPointsOnTheNodesMatchesApplySelf) {
   const SurfaceMesh mesh = icosphere(2, 1.0);
   const SingleLayerOperator op(mesh);
