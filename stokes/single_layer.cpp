@@ -56,7 +56,9 @@ void SingleLayerOptions::validate() const {
               std::to_string(quadrature.max_subdivision_depth) + " outside [0, 30]");
 }
 
-// Geometry-dependent scratch, rebuilt on every call; buffers only grow.
+// Geometry-dependent scratch, rebuilt on every call; buffers only grow. Its per-element and
+// per-point loops run in parallel (each writes its own entries); the per-node sums over elements
+// stay serial, in element order, so the results do not depend on the thread count.
 struct SingleLayerOperator::Workspace {
   std::vector<double> sx, sy, sz, wx, wy, wz;  // sources (nodes) and weights A_j f_j
   std::vector<double> tx, ty, tz, ux, uy, uz;  // targets and far-field sums
@@ -178,6 +180,7 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   const TriangleRule7& rule = radon_rule7();
   Eigen::VectorXd& longest_edge = w.longest_edge;
   longest_edge.resize(m);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index e = 0; e < m; ++e) {
     const Vec3 a = nodes.col(triangles_(0, e)), b = nodes.col(triangles_(1, e)),
                c = nodes.col(triangles_(2, e));
@@ -206,6 +209,7 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   for (auto* v : {&w.qx, &w.qy, &w.qz, &w.qw, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m);
   const SphereSurface* sphere = w.curved();
   if (sphere) w.corner_weight.setZero();
+#pragma omp parallel for schedule(static)
   for (Eigen::Index e = 0; e < m; ++e) {
     const double plane_distance =
         sphere ? sphere->plane_distance(nodes.col(triangles_(0, e)), nodes.col(triangles_(1, e)),
@@ -267,12 +271,14 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   // nodes with -A_j f_j, sorted by cells of size rho_max / kPointCellsPerRadius.
   const Eigen::Index p_count = 7 * m + n;
   w.near_points.resize(3, p_count);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
   w.near_points.rightCols(n) = nodes;
   w.point_grid.build(w.near_points, w.far_blend_radius / kPointCellsPerRadius);
   constexpr int kPad = 8;  // one vector of the widest target
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
+#pragma omp parallel for schedule(static)
   for (Eigen::Index k = 0; k < p_count; ++k) {
     const Eigen::Index i = order[k];
     w.px[k] = w.near_points(0, i);
