@@ -5,6 +5,8 @@
 # sphere elements: SPHERE_GEOMETRY=curved reruns them with the current default instead. Runs from rest spend t < ~30 in
 # the settling transient (the sphere sinks onto its springs), so deterministic runs go to t = 40
 # and are fitted over 25 <= t <= 40, each against an unforced run of the same mesh and dt.
+# These runs predate the examples' horizontal axis (stop 13): they set capsule.axis=z unless a run
+# says otherwise.
 set -euo pipefail
 build="$(realpath "${1:-build}")"
 out="${2:-runs}"
@@ -15,7 +17,7 @@ capsflow="$build/apps/capsflow"
 geometry=(--set solver.sphere_geometry="${SPHERE_GEOMETRY:-flat}")
 level1=(--set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=5e-4 --set time.t_end=50
         --set output.fit_window=[15,50] --set output.trajectory_every=10 --set output.snapshot_every=10000
-        --set solver.volume_correction=true "${geometry[@]}")
+        --set solver.volume_correction=true "${geometry[@]}" --set capsule.axis=z)
 # One sinusoidal (Fig. 2b-c) run, one thread: NAME LEVEL SPHERE_LEVEL DT [--set ...]
 sinusoidal() {
   local name=$1 level=$2 sphere=$3 dt=$4
@@ -23,7 +25,8 @@ sinusoidal() {
   OMP_NUM_THREADS=1 "$capsflow" run "$examples/fig2bc_sinusoidal.toml" --out "$name" --quiet --overwrite \
     --set mesh.membrane_level="$level" --set mesh.sphere_level="$sphere" --set time.dt="$dt" \
     --set time.t_end=40 --set output.fit_window=[25,40] --set output.trajectory_every=10 \
-    --set output.snapshot_every=5000 --set solver.volume_correction=true "${geometry[@]}" "$@"
+    --set output.snapshot_every=5000 --set solver.volume_correction=true "${geometry[@]}" \
+    --set capsule.axis=z "$@"
 }
 # Fig. 1, and realisations 0-7 again in mixed precision.
 OMP_NUM_THREADS=1 "$capsflow" ensemble "$examples/fig1.toml" -n 16 -j 2 --out fig1-l1-double --quiet "${level1[@]}"
