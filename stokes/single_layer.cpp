@@ -56,9 +56,9 @@ void SingleLayerOptions::validate() const {
               std::to_string(quadrature.max_subdivision_depth) + " outside [0, 30]");
 }
 
-// Geometry-dependent scratch, rebuilt on every call; buffers only grow. Its per-element and
-// per-point loops run in parallel (each writes its own entries); the per-node sums over elements
-// stay serial, in element order, so the results do not depend on the thread count.
+// Geometry-dependent scratch, rebuilt whenever the sources change (prepare); buffers only grow.
+// Its per-element and per-point loops run in parallel (each writes its own entries); the per-node
+// sums over elements stay serial, in element order, so results do not depend on the thread count.
 struct SingleLayerOperator::Workspace {
   std::vector<double> sx, sy, sz, wx, wy, wz;  // sources (nodes) and weights A_j f_j
   std::vector<double> tx, ty, tz, ux, uy, uz;  // targets and far-field sums

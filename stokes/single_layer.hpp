@@ -18,7 +18,8 @@
 //   vertex-rule part A_e/3 psi G(x - y_k) f_k is subtracted and the accurate integral of
 //   lambda_k psi G added (element_integrals.hpp: polar/Duffy for the elements containing the target
 //   node, adaptive subdivision with Radon's 7-point rule otherwise). The near elements are found
-//   from the current geometry on every call with a cell grid (element_grid.hpp), O(N) per call.
+//   from the current geometry with a cell grid (element_grid.hpp), O(N), whenever an apply call
+//   brings new nodes or density (a call with bitwise the same ones as the last reuses the work).
 //   Why blend instead of a sharp near/far cut: the vertex rule's O(h^2) error per element
 //   integrates, over the far zone, to a boundary term ~ h^2 / rho = O(h / near_distance) at a sharp
 //   cut-off (first order); with psi smooth that term vanishes and the error is O(h^2).
