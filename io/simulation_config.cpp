@@ -249,6 +249,7 @@ SimulationConfig read(const toml::table& root) {
     SectionReader s(root, "run");
     c.run.seed = s.unsigned_integer("seed", c.run.seed);
     c.run.realization = s.unsigned_integer("realization", c.run.realization);
+    c.run.initial_state = s.text("initial_state", c.run.initial_state);
     s.reject_unknown();
   }
   return c;
@@ -322,7 +323,8 @@ std::string to_toml(const SimulationConfig& c) {
                              {"precision", c.solver.precision},
                              {"sphere_geometry", c.solver.sphere_geometry}}},
       {"run", toml::table{{"seed", static_cast<std::int64_t>(c.run.seed)},
-                          {"realization", static_cast<std::int64_t>(c.run.realization)}}},
+                          {"realization", static_cast<std::int64_t>(c.run.realization)},
+                          {"initial_state", c.run.initial_state}}},
   };
   std::ostringstream out;
   out << root << '\n';

@@ -14,7 +14,7 @@
 //   [output]   trajectory_every, snapshot_every, checkpoint_every, checkpoint_seconds, fit_window,
 //              rigid_velocity_every
 //   [solver]   volume_correction, near_distance, precision
-//   [run]      seed, realization
+//   [run]      seed, realization, initial_state
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -86,6 +86,10 @@ struct SolverConfig {
 struct RunConfig {
   std::uint64_t seed = 1;
   std::uint64_t realization = 0;
+  // A checkpoint.h5 of an earlier run of the same capsule ([mesh] and [capsule] equal) whose state
+  // this run starts from at t = 0, e.g. the settled unforced capsule; "" starts from the reference
+  // shape. Relative paths are taken from the working directory, as mesh.membrane_file.
+  std::string initial_state;
 };
 
 struct SimulationConfig {

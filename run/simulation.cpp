@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "base/atomic_file.hpp"
 #include "capsflow_version.hpp"
@@ -120,12 +121,47 @@ bool extends(const std::string& checkpoint_toml, const SimulationConfig& config)
   return to_toml(then) == to_toml(config);
 }
 
+// run.initial_state: the state another run saved, so that this run starts, e.g., from the settled
+// unforced capsule and its fit window holds no settling transient. Only a state of the same capsule
+// (equal [mesh] and [capsule] sections) is accepted; forcing, time, output and solver may differ.
+Eigen::VectorXd saved_initial_state(const SimulationConfig& config) {
+  const std::string& path = config.run.initial_state;
+  Checkpoint saved;
+  SimulationConfig saved_config;
+  try {
+    saved = read_checkpoint(path);
+    saved_config = parse_simulation_config(saved.config_toml, {}, path);
+  } catch (const std::exception& e) {
+    throw ConfigError("run.initial_state: " + std::string(e.what()));
+  }
+  auto capsule_only = [](const SimulationConfig& c) {
+    SimulationConfig only;
+    only.mesh = c.mesh;
+    only.capsule = c.capsule;
+    return to_toml(only);
+  };
+  const std::string mine = capsule_only(config), theirs = capsule_only(saved_config);
+  if (mine != theirs) {
+    std::string differing;
+    std::istringstream mine_lines(mine), their_lines(theirs);
+    for (std::string a, b; std::getline(mine_lines, a) && std::getline(their_lines, b);) {
+      if (a != b) differing += "\n  this run: " + a + ", saved: " + b;
+    }
+    throw ConfigError("run.initial_state: " + path + " holds a different capsule ([mesh] or [capsule] differ):" +
+                      differing);
+  }
+  return saved.state;
+}
+
 }  // namespace
 
 RunSummary run_simulation(const SimulationConfig& config, const RunOptions& options,
                           const StepObserver& observer) {
   const auto started = Clock::now();
   const std::string resolved = to_toml(config);
+  // Read before the run folder is touched, so that a bad initial_state leaves nothing behind.
+  const bool from_saved_state = !options.resume && !config.run.initial_state.empty();
+  const Eigen::VectorXd saved_state = from_saved_state ? saved_initial_state(config) : Eigen::VectorXd();
   prepare_directory(options);
   const fs::path& dir = options.out_dir;
 
@@ -137,6 +173,12 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
   const std::int64_t total_steps = std::llround(config.time.t_end / dt);
 
   Eigen::VectorXd y = model.initial_state();
+  if (from_saved_state) {
+    if (saved_state.size() != y.size()) {
+      throw ConfigError("run.initial_state: " + config.run.initial_state + " has a state of the wrong size");
+    }
+    y = saved_state;
+  }
   std::int64_t step = 0;
   double previous_wall = 0.0;
   RunSummary summary;

@@ -18,6 +18,7 @@ add_subdirectory(run)
 add_subdirectory(analysis)
 add_subdirectory(theory)
 add_subdirectory(plots)
+add_subdirectory(scripts)
 add_subdirectory(gpu)  # CPU-side tests always; device tests only with CAPSFLOW_ENABLE_CUDA
 if(CAPSFLOW_BUILD_PYTHON)
   add_subdirectory(python)

@@ -8,23 +8,15 @@
 
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_error.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace capsflow {
 namespace {
 
 namespace fs = std::filesystem;
 
-class MeshIoTest : public ::testing::Test {
+class MeshIoTest : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("capsflow_mesh_io_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-
   // Expects read_mesh to throw a MeshError whose message contains `needle`.
   void expect_rejected(const SurfaceMesh& mesh, const std::string& needle) {
     const fs::path path = dir_ / "bad.off";

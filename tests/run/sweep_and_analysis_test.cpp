@@ -9,26 +9,15 @@
 #include "io/trajectory_writer.hpp"
 #include "run/ensemble.hpp"
 #include "run/sweep.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace capsflow {
 namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("capsflow_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
-
-using SweepPlanTest = TempDir;
-using RunAnalysisTest = TempDir;
+using SweepPlanTest = TempDirTest;
+using RunAnalysisTest = TempDirTest;
 
 TEST_F(SweepPlanTest, CartesianProductWithScalarAmplitudesAndRanges) {
   std::ofstream(dir_ / "s.toml") << "realizations = 3\nout = \"x\"\n[parameters]\n"
