@@ -69,24 +69,21 @@ def spectral_velocity(omegas, responses, amplitude, tau, points_per_decade=400):
     return {"below": below, "inside": inside, "above": above, "total": below + inside + above}
 
 
-def whole_half_periods(start, end, period):
-    """The window shortened to a whole number of half periods: z_c oscillates at twice the
-    forcing frequency, and a partial cycle would bias the fitted slope."""
-    half = period / 2
-    cycles = math.floor((end - start) / half + 1e-9)
-    if cycles < 1:
-        raise ValueError(f"window {start}:{end} is shorter than half the period {period}")
-    return start, start + cycles * half
-
-
-def fitted_slope(run, start, end):
+def fitted_slope(run, start, end, omega=None):
+    """Least-squares slope of z_c over start <= t <= end. With omega, z_c's oscillation at the
+    forcing frequency and its double (linear and quadratic responses) is fitted alongside: a bare
+    line through an oscillation is biased by about 12 a / (omega L^2) even over whole periods."""
     sel = (run["t"] >= start) & (run["t"] <= end)
-    return float(np.polyfit(run["t"][sel], run["zc"][sel], 1)[0])
+    t = run["t"][sel]
+    columns = [np.ones_like(t), t]
+    if omega is not None:
+        columns += [f(k * omega * t) for k in (1, 2) for f in (np.cos, np.sin)]
+    return float(np.linalg.lstsq(np.column_stack(columns), run["zc"][sel], rcond=None)[0][1])
 
 
 def quadratic_response(run_dir, baseline, start, end):
-    """(axis, A', period, u_run - u_null, Q, window used) of one sinusoidal run against the
-    unforced trajectory baseline, both fitted over whole half periods inside start:end."""
+    """(axis, A', period, u_run - u_null, Q) of one sinusoidal run against the unforced
+    trajectory baseline, both fitted over start:end."""
     if config_value(run_dir, "forcing", "type").strip("'\"") != "sinusoidal":
         raise ValueError(f"{run_dir}: forcing.type is not sinusoidal")
     amplitude = json.loads(config_value(run_dir, "forcing", "amplitude"))
@@ -95,9 +92,8 @@ def quadratic_response(run_dir, baseline, start, end):
         raise ValueError(f"{run_dir}: forcing.amplitude {amplitude} must have one nonzero component")
     a_prime = abs(amplitude[axis])
     period = float(config_value(run_dir, "forcing", "period"))
-    window = whole_half_periods(start, end, period)
-    u_sin = fitted_slope(load(run_dir), *window) - fitted_slope(baseline, *window)
-    return AXES[axis], a_prime, period, u_sin, 2.0 * u_sin / a_prime**2, window
+    u_sin = fitted_slope(load(run_dir), start, end, 2 * math.pi / period) - fitted_slope(baseline, start, end)
+    return AXES[axis], a_prime, period, u_sin, 2.0 * u_sin / a_prime**2
 
 
 def main():
@@ -113,10 +109,9 @@ def main():
 
     rows = [quadratic_response(r, baseline, start, end) + (r,) for r in args.runs]
     result = {"window": [start, end], "A": args.A, "tau": args.tau, "runs": [], "axes": {}}
-    for axis, a_prime, period, u_sin, q, window, run_dir in rows:
+    for axis, a_prime, period, u_sin, q, run_dir in rows:
         result["runs"].append({"run": run_dir, "axis": axis, "A_prime": a_prime, "period": period,
-                               "omega": 2 * math.pi / period, "window": list(window),
-                               "u_sin_minus_baseline": u_sin, "Q": q})
+                               "omega": 2 * math.pi / period, "u_sin_minus_baseline": u_sin, "Q": q})
     for axis in AXES:
         mine = [row for row in rows if row[0] == axis]
         if not mine:

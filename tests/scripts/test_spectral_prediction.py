@@ -77,18 +77,20 @@ def write_run(folder, forcing_type, amplitude, period, slope):
     (folder / "trajectory.csv").write_text("\n".join(rows) + "\n")
 
 
-def test_window_is_cut_to_whole_half_periods():
-    assert sp.whole_half_periods(25.0, 35.0, 3.0) == (25.0, 34.0)
-    assert sp.whole_half_periods(25.0, 35.0, 0.1) == pytest.approx((25.0, 35.0))
-    with pytest.raises(ValueError):
-        sp.whole_half_periods(25.0, 26.0, 3.0)
+def test_slope_is_not_biased_by_the_oscillation():
+    t = np.linspace(25.0, 35.0, 2001)
+    omega = 2 * math.pi / 0.3
+    run = {"t": t, "zc": 1e-4 * t + 0.01 * np.cos(omega * t + 0.4) + 0.002 * np.sin(2 * omega * t)}
+    assert sp.fitted_slope(run, 25.0, 35.0, omega) == pytest.approx(1e-4, rel=1e-9)
+    # A bare line through the same data is 6.5 % off.
+    assert abs(sp.fitted_slope(run, 25.0, 35.0) - 1e-4) > 5e-6
 
 
 def test_reads_the_response_of_a_run_folder(tmp_path):
     write_run(tmp_path / "sin", "sinusoidal", [0.0, 4.0, 0.0], 0.1, -2.5e-4)
     write_run(tmp_path / "null", "none", [0.0, 0.0, 0.0], 1.0, 1.0e-4)
     baseline = sp.load(tmp_path / "null")
-    axis, a_prime, period, u_sin, q, window = sp.quadratic_response(tmp_path / "sin", baseline, 25.0, 35.0)
+    axis, a_prime, period, u_sin, q = sp.quadratic_response(tmp_path / "sin", baseline, 25.0, 35.0)
     assert (axis, a_prime, period) == ("y", 4.0, 0.1)
     assert u_sin == pytest.approx(-3.5e-4, rel=1e-9)
     assert q == pytest.approx(2 * -3.5e-4 / 16.0, rel=1e-9)
