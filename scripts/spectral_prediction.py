@@ -73,6 +73,8 @@ def fitted_slope(run, start, end, omega=None):
     """Least-squares slope of z_c over start <= t <= end. With omega, z_c's oscillation at the
     forcing frequency and its double (linear and quadratic responses) is fitted alongside: a bare
     line through an oscillation is biased by about 12 a / (omega L^2) even over whole periods."""
+    if run["t"][0] > start or run["t"][-1] < end:
+        raise ValueError(f"the trajectory covers {run['t'][0]}:{run['t'][-1]}, not the window {start}:{end}")
     sel = (run["t"] >= start) & (run["t"] <= end)
     t = run["t"][sel]
     columns = [np.ones_like(t), t]
@@ -84,6 +86,12 @@ def fitted_slope(run, start, end, omega=None):
 def quadratic_response(run_dir, baseline, start, end):
     """(axis, A', period, u_run - u_null, Q) of one sinusoidal run against the unforced
     trajectory baseline, both fitted over start:end."""
+    summary = os.path.join(run_dir, "summary.json")
+    if os.path.exists(summary):
+        with open(summary) as f:
+            status = json.load(f).get("status")
+        if status != "completed":
+            raise ValueError(f"{run_dir}: status {status!r} in summary.json, not a completed run")
     if config_value(run_dir, "forcing", "type").strip("'\"") != "sinusoidal":
         raise ValueError(f"{run_dir}: forcing.type is not sinusoidal")
     amplitude = json.loads(config_value(run_dir, "forcing", "amplitude"))

@@ -103,3 +103,13 @@ def test_refuses_noise_runs_and_mixed_axes(tmp_path):
     write_run(tmp_path / "two", "sinusoidal", [10.0, 10.0, 0.0], 1.0, 0.0)
     with pytest.raises(ValueError, match="one nonzero"):
         sp.quadratic_response(tmp_path / "two", 0.0, 25.0, 35.0)
+
+
+def test_refuses_diverged_and_short_runs(tmp_path):
+    write_run(tmp_path / "diverged", "sinusoidal", [0.0, 10.0, 0.0], 3.0, 0.0)
+    (tmp_path / "diverged" / "summary.json").write_text('{"status": "diverged"}')
+    with pytest.raises(ValueError, match="diverged"):
+        sp.quadratic_response(tmp_path / "diverged", sp.load(tmp_path / "diverged"), 25.0, 35.0)
+    write_run(tmp_path / "short", "sinusoidal", [0.0, 10.0, 0.0], 3.0, 0.0)
+    with pytest.raises(ValueError, match="window"):
+        sp.fitted_slope(sp.load(tmp_path / "short"), 25.0, 45.0)
