@@ -202,10 +202,6 @@ SimulationConfig read(const toml::table& root) {
     p.period = s.number("period", p.period, 0.0, 1e6, true);
     p.gravity = s.boolean("gravity", p.gravity);
     s.reject_unknown();
-    if (p.type == "random") {
-      for (double a : p.amplitude)
-        if (a < 0) s.fail("amplitude", "must be >= 0 for random forcing");
-    }
   }
   {
     SectionReader s(root, "flow");

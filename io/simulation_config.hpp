@@ -50,7 +50,9 @@ struct CapsuleConfig {
 
 struct ForcingConfig {
   std::string type = "random";                // "random", "sinusoidal", "constant", "none"
-  std::array<double, 3> amplitude{10.0, 10.0, 10.0};  // A_i (random, sinusoidal) or alpha (constant)
+  // A_i (random, sinusoidal) or alpha (constant). A negative random A_i flips the sign of noise
+  // series i: realisations k with A_z and -A_z are antithetic pairs (scripts/antithetic_pairs.py).
+  std::array<double, 3> amplitude{10.0, 10.0, 10.0};
   double tau = 3.15e-3;                       // correlation time (random), > 0
   double period = 1.0;                        // T (sinusoidal), > 0
   bool gravity = true;                        // b includes -e_z

@@ -111,5 +111,18 @@ TEST(BodyAcceleration, RandomAmplitudesScaleEachDirection) {
   }
 }
 
+// A negative amplitude flips its series: the antithetic partner of the same realisation.
+TEST(BodyAcceleration, NegativeRandomAmplitudeGivesTheAntitheticPartner) {
+  BodyAcceleration plus(RandomForcing{{10.0, 10.0, 10.0}, 3.15e-3}, 1.0, 1, 2, 5e-4);
+  BodyAcceleration minus(RandomForcing{{10.0, 10.0, -10.0}, 3.15e-3}, 1.0, 1, 2, 5e-4);
+  for (int i = 0; i < 20; ++i) {
+    const Eigen::Vector3d a = plus.alpha(i, 1.0), b = minus.alpha(i, 1.0);
+    EXPECT_EQ(a.x(), b.x());
+    EXPECT_EQ(a.y(), b.y());
+    EXPECT_EQ(a.z(), -b.z());
+    EXPECT_NE(a.z(), 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace capsflow
