@@ -30,10 +30,18 @@ def velocity(run, start, end):
     return np.array([np.polyfit(run["t"][sel], run[c][sel], 1)[0] for c in ("xc", "yc", "zc")])
 
 
+def completed(run_dir):
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            return json.load(f).get("status") == "completed"
+    except FileNotFoundError:
+        return False  # still running, or killed before its first summary
+
+
 def realisations(ensemble):
+    """The completed realisation folders of an ensemble, by name."""
     names = sorted(n for n in os.listdir(ensemble) if n.startswith("realization_"))
-    return {n: os.path.join(ensemble, n) for n in names
-            if os.path.exists(os.path.join(ensemble, n, "trajectory.csv"))}
+    return {n: os.path.join(ensemble, n) for n in names if completed(os.path.join(ensemble, n))}
 
 
 def mean_and_error(values):

@@ -10,10 +10,12 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts"))
 import antithetic_pairs as ap  # noqa: E402
 
 
-def write(folder, zc, t):
+def write(folder, zc, t, status="completed"):
     folder.mkdir(parents=True)
     rows = ["step,t,xc,yc,zc"] + [f"{i},{ti},{0.5 * ti},0,{z}" for i, (ti, z) in enumerate(zip(t, zc))]
     (folder / "trajectory.csv").write_text("\n".join(rows) + "\n")
+    if status:
+        (folder / "summary.json").write_text(f'{{"status": "{status}"}}')
 
 
 def test_pair_means_cancel_the_antisymmetric_walk(tmp_path):
@@ -25,6 +27,10 @@ def test_pair_means_cancel_the_antisymmetric_walk(tmp_path):
         write(tmp_path / "plus" / f"realization_000{k}", drift * t + walk, t)
         write(tmp_path / "minus" / f"realization_000{k}", drift * t - walk, t)
     write(tmp_path / "minus" / "realization_0009", t, t)  # no partner: ignored
+    write(tmp_path / "plus" / "realization_0010", t, t, status="diverged")  # not completed: ignored
+    write(tmp_path / "minus" / "realization_0010", t, t)
+    write(tmp_path / "plus" / "realization_0011", t, t, status=None)  # still running: ignored
+    write(tmp_path / "minus" / "realization_0011", t, t)
     write(tmp_path / "null", 1.0e-5 * t, t)
     pairs, (mean, error), (all_mean, all_error) = ap.pair_statistics(
         tmp_path / "plus", tmp_path / "minus", 5.0, 40.0, baseline=tmp_path / "null")
