@@ -22,20 +22,12 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from predict_migration import load  # noqa: E402
+from predict_migration import completed, load  # noqa: E402
 
 
 def velocity(run, start, end):
     sel = (run["t"] >= start) & (run["t"] <= end)
     return np.array([np.polyfit(run["t"][sel], run[c][sel], 1)[0] for c in ("xc", "yc", "zc")])
-
-
-def completed(run_dir):
-    try:
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            return json.load(f).get("status") == "completed"
-    except FileNotFoundError:
-        return False  # still running, or killed before its first summary
 
 
 def realisations(ensemble):

@@ -35,6 +35,15 @@ def load(run):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def completed(run):
+    """Whether the run folder's summary.json says it completed (not diverged, not still running)."""
+    try:
+        with open(os.path.join(run, "summary.json")) as f:
+            return json.load(f).get("status") == "completed"
+    except FileNotFoundError:
+        return False
+
+
 def config_value(run, section, key):
     section_now = None
     with open(os.path.join(run, "config.toml")) as f:
@@ -56,6 +65,9 @@ def main():
     p.add_argument("--tau", type=float, default=3.15e-3)
     args = p.parse_args()
     start, end = (float(x) for x in args.window.split(":"))
+    for run_dir in (args.run, args.baseline):
+        if not completed(run_dir):
+            sys.exit(f"{run_dir}: not a completed run (summary.json)")
     period = float(config_value(args.run, "forcing", "period"))
     amplitude = json.loads(config_value(args.run, "forcing", "amplitude"))
     axis = int(np.argmax(np.abs(amplitude)))

@@ -32,7 +32,7 @@ import numpy as np
 from scipy.interpolate import PchipInterpolator
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from predict_migration import config_value, load  # noqa: E402
+from predict_migration import completed, config_value, load  # noqa: E402
 
 AXES = "xyz"
 
@@ -86,12 +86,8 @@ def fitted_slope(run, start, end, omega=None):
 def quadratic_response(run_dir, baseline, start, end):
     """(axis, A', period, u_run - u_null, Q) of one sinusoidal run against the unforced
     trajectory baseline, both fitted over start:end."""
-    summary = os.path.join(run_dir, "summary.json")
-    if os.path.exists(summary):
-        with open(summary) as f:
-            status = json.load(f).get("status")
-        if status != "completed":
-            raise ValueError(f"{run_dir}: status {status!r} in summary.json, not a completed run")
+    if not completed(run_dir):
+        raise ValueError(f"{run_dir}: not a completed run (summary.json)")
     if config_value(run_dir, "forcing", "type").strip("'\"") != "sinusoidal":
         raise ValueError(f"{run_dir}: forcing.type is not sinusoidal")
     amplitude = json.loads(config_value(run_dir, "forcing", "amplitude"))

@@ -42,7 +42,8 @@ def test_two_modes_of_opposite_sign_add():
     q = lambda w: mode(-3e-5, 0.04)(w) + mode(1e-5, 0.3)(w)
     w = np.geomspace(0.3, 3e4, 25)
     expected = single_mode_velocity(-3e-5, 0.04, a, tau) + single_mode_velocity(1e-5, 0.3, a, tau)
-    assert sp.spectral_velocity(w, q(w), a, tau)["total"] == pytest.approx(expected, rel=5e-3)
+    # 0.1 % here (25 samples over five decades).
+    assert sp.spectral_velocity(w, q(w), a, tau)["total"] == pytest.approx(expected, rel=2e-3)
 
 
 def test_extrapolations_match_independent_quadrature():
@@ -75,6 +76,7 @@ def write_run(folder, forcing_type, amplitude, period, slope):
     t = np.linspace(0.0, 40.0, 401)
     rows = ["step,t,xc,yc,zc"] + [f"{i},{ti},0,0,{slope * ti + 0.3}" for i, ti in enumerate(t)]
     (folder / "trajectory.csv").write_text("\n".join(rows) + "\n")
+    (folder / "summary.json").write_text('{"status": "completed"}')
 
 
 def test_slope_is_not_biased_by_the_oscillation():
@@ -108,7 +110,10 @@ def test_refuses_noise_runs_and_mixed_axes(tmp_path):
 def test_refuses_diverged_and_short_runs(tmp_path):
     write_run(tmp_path / "diverged", "sinusoidal", [0.0, 10.0, 0.0], 3.0, 0.0)
     (tmp_path / "diverged" / "summary.json").write_text('{"status": "diverged"}')
-    with pytest.raises(ValueError, match="diverged"):
+    with pytest.raises(ValueError, match="not a completed run"):
+        sp.quadratic_response(tmp_path / "diverged", sp.load(tmp_path / "diverged"), 25.0, 35.0)
+    (tmp_path / "diverged" / "summary.json").unlink()  # still running
+    with pytest.raises(ValueError, match="not a completed run"):
         sp.quadratic_response(tmp_path / "diverged", sp.load(tmp_path / "diverged"), 25.0, 35.0)
     write_run(tmp_path / "short", "sinusoidal", [0.0, 10.0, 0.0], 3.0, 0.0)
     with pytest.raises(ValueError, match="window"):
