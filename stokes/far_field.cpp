@@ -72,6 +72,7 @@ void TileDouble(const PointStokesletSources& s, const double* HWY_RESTRICT tx,
   for (std::ptrdiff_t j = 0; j < s.count; ++j) {
     const V yx = hn::Set(d, s.x[j]), yy = hn::Set(d, s.y[j]), yz = hn::Set(d, s.z[j]);
     const V wx = hn::Set(d, s.wx[j]), wy = hn::Set(d, s.wy[j]), wz = hn::Set(d, s.wz[j]);
+#pragma GCC unroll 8
     for (int v = 0; v < kVectors; ++v) {
       add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, skip2, ax[v], ay[v], az[v]);
     }
@@ -120,6 +121,7 @@ void TileMixed(const float* HWY_RESTRICT const* f, std::ptrdiff_t source_count, 
     for (std::ptrdiff_t j = j0; j < j1; ++j) {
       const V yx = hn::Set(d, f[0][j]), yy = hn::Set(d, f[1][j]), yz = hn::Set(d, f[2][j]);
       const V wx = hn::Set(d, f[3][j]), wy = hn::Set(d, f[4][j]), wz = hn::Set(d, f[5][j]);
+#pragma GCC unroll 8
       for (int v = 0; v < kF; ++v) {
         add_pair(d, px[v], py[v], pz[v], yx, yy, yz, wx, wy, wz, skip2, ax[v], ay[v], az[v]);
       }
