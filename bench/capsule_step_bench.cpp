@@ -8,9 +8,11 @@
 //   SphereMobility (the prefactorised rigid-body solve). Near field = MembraneSelf - MembraneFarField.
 // - FmaPeak: the FMA throughput of one core, in lane operations per second (an FMA counts as one
 //   operation, as in the pair count of far_field.hpp), the floor against which OperatorApply
-//   (apply_self at levels 3, 4, 5) is reported: counter "x_floor" = time / (N^2 ops_per_pair / peak).
+//   (apply_self at levels 3, 4, 5) is reported: counter "x_floor" = time / (N^2 ops_per_pair / peak);
+//   FmaPeakAvx2: the same with the AVX-512 targets disabled (the AVX2 kernel's floor).
 // docs/performance.md explains the table and the command that regenerates it.
 #include <benchmark/benchmark.h>
+#include <hwy/targets.h>
 #include <omp.h>
 
 #include <chrono>
@@ -213,6 +215,20 @@ void FmaPeak(benchmark::State& state) {
   state.counters["pairs/s_floor"] = peak / bench::kFarFieldOpsPerPair;
 }
 
+// The same probe and floor with the AVX-512 targets disabled, as on an AVX2-only machine (the
+// floor of single_layer_bench's FarFieldAvx2).
+void FmaPeakAvx2(benchmark::State& state) {
+  if ((hwy::SupportedTargets() & HWY_AVX2) == 0) state.SkipWithError("CPU lacks AVX2");
+  // Last: in Highway 1.0.3 SupportedTargets() re-selects every detected target for dispatch.
+  hwy::DisableTargets(HWY_AVX3 | HWY_AVX3_DL);
+  double peak = 0.0;
+  for (auto _ : state) peak = bench::measure_fma_peak();
+  hwy::DisableTargets(0);
+  state.counters["lane_ops/s"] = peak;
+  state.counters["ops_per_pair"] = bench::kFarFieldAvx2OpsPerPair;
+  state.counters["pairs/s_floor"] = peak / bench::kFarFieldAvx2OpsPerPair;
+}
+
 void step_levels(benchmark::internal::Benchmark* b) {
   for (int level : {2, 3, 4})
     for (int threads : {1, 0}) b->Args({level, threads});
@@ -224,6 +240,7 @@ void apply_levels(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(FmaPeak)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(FmaPeakAvx2)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(CapsuleStepDouble)->Apply(step_levels);
 BENCHMARK(CapsuleStepMixed)->Apply(step_levels);
 BENCHMARK(MembraneForces)->Apply(step_levels);

@@ -1,6 +1,5 @@
-// FMA-throughput probe (see fma_probe.hpp): 16 independent accumulator chains, enough to cover the
-// FMA latency (4 cycles) times the number of FMA ports (2) on current x86 cores, compiled for
-// every Highway target and dispatched at run time like the kernel it is the floor of.
+// FMA-throughput probe (see fma_probe.hpp): independent accumulator chains (kChains below), compiled
+// for every Highway target and dispatched at run time like the kernel it is the floor of.
 #include "bench/fma_probe.hpp"
 
 #include <chrono>
@@ -15,25 +14,28 @@ namespace capsflow::bench::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
 // Returns sum of lanes (so the chains stay live); *lane_ops gets the operations performed.
+// kChains independent chains: at least FMA latency (4 cycles) x FMA ports (2) = 8, and few enough
+// to stay in AVX2's 16 vector registers with the two constants (spilled chains would measure the
+// stack instead). Their start values differ: chains that start equal are computed once (the
+// compiler merges them), which would count twice the operations performed.
+constexpr int kChains = 12;
+
 template <class T>
 T fma_chains(long repeats, double* lane_ops) {
   const hn::ScalableTag<T> d;
-  auto a0 = hn::Set(d, T(1.0)), a1 = hn::Set(d, T(1.1)), a2 = hn::Set(d, T(1.2)), a3 = hn::Set(d, T(1.3));
-  auto a4 = hn::Set(d, T(1.4)), a5 = hn::Set(d, T(1.5)), a6 = hn::Set(d, T(1.6)), a7 = hn::Set(d, T(1.7));
-  auto a8 = a0, a9 = a1, a10 = a2, a11 = a3, a12 = a4, a13 = a5, a14 = a6, a15 = a7;
-  const auto m = hn::Set(d, T(0.999999)), c = hn::Set(d, T(1e-7));
+  using V = hn::Vec<decltype(d)>;
+  V a[kChains];
+#pragma GCC unroll 16
+  for (int k = 0; k < kChains; ++k) a[k] = hn::Set(d, T(1.0 + 0.1 * k));
+  const V m = hn::Set(d, T(0.999999)), c = hn::Set(d, T(1e-7));
   for (long i = 0; i < repeats; ++i) {
-    a0 = hn::MulAdd(a0, m, c); a1 = hn::MulAdd(a1, m, c); a2 = hn::MulAdd(a2, m, c);
-    a3 = hn::MulAdd(a3, m, c); a4 = hn::MulAdd(a4, m, c); a5 = hn::MulAdd(a5, m, c);
-    a6 = hn::MulAdd(a6, m, c); a7 = hn::MulAdd(a7, m, c); a8 = hn::MulAdd(a8, m, c);
-    a9 = hn::MulAdd(a9, m, c); a10 = hn::MulAdd(a10, m, c); a11 = hn::MulAdd(a11, m, c);
-    a12 = hn::MulAdd(a12, m, c); a13 = hn::MulAdd(a13, m, c); a14 = hn::MulAdd(a14, m, c);
-    a15 = hn::MulAdd(a15, m, c);
+#pragma GCC unroll 16
+    for (int k = 0; k < kChains; ++k) a[k] = hn::MulAdd(a[k], m, c);
   }
-  auto s = hn::Add(hn::Add(hn::Add(a0, a1), hn::Add(a2, a3)), hn::Add(hn::Add(a4, a5), hn::Add(a6, a7)));
-  s = hn::Add(s, hn::Add(hn::Add(hn::Add(a8, a9), hn::Add(a10, a11)),
-                         hn::Add(hn::Add(a12, a13), hn::Add(a14, a15))));
-  *lane_ops = 16.0 * static_cast<double>(repeats) * static_cast<double>(hn::Lanes(d));
+  V s = a[0];
+#pragma GCC unroll 16
+  for (int k = 1; k < kChains; ++k) s = hn::Add(s, a[k]);
+  *lane_ops = kChains * static_cast<double>(repeats) * static_cast<double>(hn::Lanes(d));
   return hn::GetLane(hn::SumOfLanes(d, s));
 }
 
