@@ -437,12 +437,14 @@ Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& 
   for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
                           [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,
                               const Vec3& f1, const Vec3& f2, double area) {
+    const BlendedSlots slot = points.append(7);
     for (int q = 0; q < 7; ++q) {
       const auto& l = rule.barycentric[q];
       const Vec3 y = l[0] * p0 + l[1] * p1 + l[2] * p2;
       const Vec3 at = map.point(y);
       const Vec3 f = map.weight(y, rule.weights[q] * area) * (l[0] * f0 + l[1] * f1 + l[2] * f2);
-      points.push(at.x(), at.y(), at.z(), f.x(), f.y(), f.z());
+      slot.x[q] = at.x(), slot.y[q] = at.y(), slot.z[q] = at.z();
+      slot.fx[q] = f.x(), slot.fy[q] = f.y(), slot.fz[q] = f.z();
     }
   });
   return Vec3::Zero();

@@ -61,7 +61,7 @@ void PointBuffer::reserve(int points) {
   for (auto* v : {&x_, &y_, &z_, &fx_, &fy_, &fz_}) v->resize(want, 0.0);
 }
 
-void PointBuffer::grow() { reserve(2 * size_ + 256); }
+void PointBuffer::grow(int count) { reserve(2 * (size_ + count) + 256); }
 
 BlendedPoints PointBuffer::view() {
   reserve(size_);  // an empty, never-reserved buffer still needs its padding

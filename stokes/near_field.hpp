@@ -28,6 +28,16 @@ struct BlendedPoints {
   const double* fz;
 };
 
+// Where a group of points appended to a PointBuffer goes.
+struct BlendedSlots {
+  double* x;
+  double* y;
+  double* z;
+  double* fx;
+  double* fy;
+  double* fz;
+};
+
 struct PointRange {
   int begin, end;
 };
@@ -40,19 +50,23 @@ class alignas(64) PointBuffer {  // one cache line per thread's buffer: no false
   static constexpr int kPad = 8;  // one vector of the widest target
   void clear() { size_ = 0; }
   int size() const { return size_; }
-  void push(double x, double y, double z, double fx, double fy, double fz) {
-    if (size_ + kPad >= static_cast<int>(x_.size())) grow();
-    x_[size_] = x, y_[size_] = y, z_[size_] = z;
-    fx_[size_] = fx, fy_[size_] = fy, fz_[size_] = fz;
-    ++size_;
+  // Appends `count` points and returns where to write them (valid until the next append): one
+  // capacity check per group of points, and the writes go through local pointers (a per-point
+  // push reloaded the buffer's pointers after every store).
+  BlendedSlots append(int count) {
+    if (size_ + count + kPad > static_cast<int>(x_.size())) grow(count);
+    const int at = size_;
+    size_ += count;
+    return {x_.data() + at, y_.data() + at, z_.data() + at,
+            fx_.data() + at, fy_.data() + at, fz_.data() + at};
   }
   void reserve(int points);
-  // Valid until the next push. push() keeps kPad readable entries past the end; they hold zeros
-  // or earlier finite points, which blended_point_sum masks out.
+  // Valid until the next append. append() keeps kPad readable entries past the end; they hold
+  // zeros or earlier finite points, which blended_point_sum masks out.
   BlendedPoints view();
 
  private:
-  void grow();
+  void grow(int count);
   std::vector<double> x_, y_, z_, fx_, fy_, fz_;
   int size_ = 0;
 };

@@ -442,8 +442,12 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
                          : stokeslet_element_apply_deferred(x, a, b, c, fa, fb, fc,
                                                             options_.quadrature, rho, close,
                                                             w.curved());
-      for (Eigen::Index i = 7 * e; i < 7 * e + 7; ++i)
-        close.push(w.qx[i], w.qy[i], w.qz[i], -w.qfx[i], -w.qfy[i], -w.qfz[i]);
+      const BlendedSlots removed = close.append(7);
+      for (int q = 0; q < 7; ++q) {
+        const Eigen::Index i = 7 * e + q;
+        removed.x[q] = w.qx[i], removed.y[q] = w.qy[i], removed.z[q] = w.qz[i];
+        removed.fx[q] = -w.qfx[i], removed.fy[q] = -w.qfy[i], removed.fz[q] = -w.qfz[i];
+      }
     };
     w.close_grid.for_each_run(x, 2, [&](int begin, int end) {
       for (int k = begin; k < end; ++k) {
