@@ -1,7 +1,8 @@
 // One RK2 (Heun) step of the coupled capsule model and its parts, at membrane icosphere levels
 // 2, 3, 4 (162, 642, 2,562 nodes; the paper's resolution is level 4) with the sphere at level 2:
 // - CapsuleStepDouble / CapsuleStepMixed: two CapsuleModel::evaluate calls, at y and at y + dt k1
-//   (the two stages), with solver.precision = "double" / "mixed";
+//   (the two stages), with solver.precision = "double" / "mixed"; CapsuleStepRatio075: double with
+//   solver.subdivision_ratio = 0.75;
 // - the parts of one evaluate on the same state: MembraneForces (in-plane + bending + tethers),
 //   MembraneFarField (the point-Stokeslet sum over the membrane nodes alone), MembraneSelf
 //   (apply_self: far + near field), MembraneToSphere and SphereToMembrane (apply_to_points),
@@ -30,9 +31,10 @@ namespace {
 
 constexpr double kDt = 1e-4;
 
-SimulationConfig config_at(int level, const std::string& precision) {
+SimulationConfig config_at(int level, const std::string& precision, double subdivision_ratio = 1.0) {
   std::string text = "[mesh]\nmembrane_level = " + std::to_string(level) + "\nsphere_level = 2\n";
-  if (precision != "double") text += "[solver]\nprecision = \"" + precision + "\"\n";
+  text += "[solver]\nprecision = \"" + precision + "\"\n";
+  text += "subdivision_ratio = " + std::to_string(subdivision_ratio) + "\n";
   return parse_simulation_config(text);
 }
 
@@ -42,8 +44,8 @@ struct StepProblem {
   Eigen::VectorXd y, k1, k2, y2;
   Eigen::Vector3d b{3.0, -2.0, 10.0};
 
-  StepProblem(int level, const std::string& precision)
-      : model(make_capsule_setup(config_at(level, precision))) {
+  StepProblem(int level, const std::string& precision, double subdivision_ratio = 1.0)
+      : model(make_capsule_setup(config_at(level, precision, subdivision_ratio))) {
     y = model.initial_state();
     auto x = model.layout().membrane(y);
     for (Eigen::Index i = 0; i < x.cols(); ++i)
@@ -67,9 +69,10 @@ void set_threads(benchmark::State& state) {
   state.counters["threads"] = threads;
 }
 
-void CapsuleStep(benchmark::State& state, const std::string& precision) {
+void CapsuleStep(benchmark::State& state, const std::string& precision,
+                 double subdivision_ratio = 1.0) {
   set_threads(state);
-  StepProblem p(static_cast<int>(state.range(0)), precision);
+  StepProblem p(static_cast<int>(state.range(0)), precision, subdivision_ratio);
   p.step();  // warm-up: buffers sized once
   for (auto _ : state) {
     p.step();
@@ -82,6 +85,8 @@ void CapsuleStep(benchmark::State& state, const std::string& precision) {
 }
 void CapsuleStepDouble(benchmark::State& state) { CapsuleStep(state, "double"); }
 void CapsuleStepMixed(benchmark::State& state) { CapsuleStep(state, "mixed"); }
+// solver.subdivision_ratio = 0.75 (docs/performance.md, "Stop 15").
+void CapsuleStepRatio075(benchmark::State& state) { CapsuleStep(state, "double", 0.75); }
 
 // The parts of one evaluate on the state of StepProblem (the sphere's own nodes and traction).
 struct Parts {
@@ -243,6 +248,7 @@ BENCHMARK(FmaPeak)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(FmaPeakAvx2)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(CapsuleStepDouble)->Apply(step_levels);
 BENCHMARK(CapsuleStepMixed)->Apply(step_levels);
+BENCHMARK(CapsuleStepRatio075)->Apply(step_levels);
 BENCHMARK(MembraneForces)->Apply(step_levels);
 BENCHMARK(MembraneFarField)->Apply(step_levels);
 BENCHMARK(MembraneSelf)->Apply(step_levels);

@@ -236,6 +236,8 @@ SimulationConfig read(const toml::table& root) {
     SectionReader s(root, "solver");
     c.solver.volume_correction = s.boolean("volume_correction", c.solver.volume_correction);
     c.solver.near_distance = s.number("near_distance", c.solver.near_distance, 1.0, 20.0);
+    c.solver.subdivision_ratio =
+        s.number("subdivision_ratio", c.solver.subdivision_ratio, 0.5, 20.0);
     c.solver.precision = s.choice("precision", c.solver.precision, {"double", "mixed"});
     c.solver.sphere_geometry =
         s.choice("sphere_geometry", c.solver.sphere_geometry, {"curved", "flat"});
@@ -316,6 +318,7 @@ std::string to_toml(const SimulationConfig& c) {
                              {"rigid_velocity_every", c.output.rigid_velocity_every}}},
       {"solver", toml::table{{"volume_correction", c.solver.volume_correction},
                              {"near_distance", c.solver.near_distance},
+                             {"subdivision_ratio", c.solver.subdivision_ratio},
                              {"precision", c.solver.precision},
                              {"sphere_geometry", c.solver.sphere_geometry}}},
       {"run", toml::table{{"seed", static_cast<std::int64_t>(c.run.seed)},

@@ -13,7 +13,7 @@
 //   [time]     dt, t_end, integrator
 //   [output]   trajectory_every, snapshot_every, checkpoint_every, checkpoint_seconds, fit_window,
 //              rigid_velocity_every
-//   [solver]   volume_correction, near_distance, precision
+//   [solver]   volume_correction, near_distance, subdivision_ratio, precision, sphere_geometry
 //   [run]      seed, realization, initial_state
 #include <array>
 #include <cstdint>
@@ -81,6 +81,9 @@ struct OutputConfig {
 struct SolverConfig {
   bool volume_correction = false;  // restore V0 after each step (scaling about the volume centre)
   double near_distance = 3.0;      // single-layer near-field radius, in longest mesh edges, [1, 20]
+  // Adaptive near-singular quadrature: a piece is accepted once |x - centroid| >= ratio x its
+  // diameter, [0.5, 20] (stokes/element_integrals.hpp; docs/performance.md measures 0.75).
+  double subdivision_ratio = 1.0;
   std::string precision = "double";  // far-field pair arithmetic: "double" or "mixed" (float pairs)
   std::string sphere_geometry = "curved";  // rigid sphere's elements: "curved" (on the sphere) or "flat"
 };

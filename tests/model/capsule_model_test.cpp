@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "io/simulation_config.hpp"
 #include "mesh/geometry.hpp"
@@ -30,6 +32,32 @@ TEST(CapsuleModel, NetForceOnTheFluidIsZeroAtTheReferenceVolume) {
   const double v_h = enclosed_volume(model.membrane_surface(y));
   const Vec3 expected = (model.reference_volume() - v_h) * b;
   EXPECT_LT((model.last_evaluation().net_force_on_fluid - expected).norm(), 1e-12 * b.norm());
+}
+
+// solver.subdivision_ratio reaches both operators and moves the velocities at the quadrature's
+// level only: on a deformed level-3 capsule 0.75 changes them by 6.0e-6 of their largest
+// (measured), where the single layer's own discretisation error is about 1e-3 at level 3
+// (docs/performance.md, "Stop 15").
+TEST(CapsuleModel, CoarserSubdivisionChangesVelocitiesAtTheQuadratureLevelOnly) {
+  auto velocities = [](double ratio) {
+    SimulationConfig config = parse_simulation_config(
+        "[mesh]\nmembrane_level = 3\nsphere_level = 1\n[solver]\nsubdivision_ratio = " +
+        std::to_string(ratio) + "\n");
+    CapsuleModel model(make_capsule_setup(config));
+    EXPECT_EQ(model.setup().single_layer.quadrature.subdivision_ratio, ratio);
+    Eigen::VectorXd y = model.initial_state();
+    auto x = model.layout().membrane(y);
+    x.row(0) += 0.1 * x.row(2);
+    model.layout().set_sphere_centre(y, Vec3(0.02, -0.01, -0.15));
+    Eigen::VectorXd dydt(y.size());
+    model.evaluate(y, Vec3(3.0, -2.0, 10.0), dydt);
+    return dydt;
+  };
+  const Eigen::VectorXd fine = velocities(1.0), coarse = velocities(0.75);
+  const double change = (coarse - fine).cwiseAbs().maxCoeff() / fine.cwiseAbs().maxCoeff();
+  std::printf("subdivision_ratio 0.75 vs 1: %.2e\n", change);
+  EXPECT_GT(change, 0.0);
+  EXPECT_LT(change, 1e-4);
 }
 
 TEST(CapsuleModel, ReferenceStateWithoutLoadIsAtRest) {
