@@ -56,6 +56,45 @@ class ElementGrid {
       }
   }
 
+  // Like for_each_run, for the cells that can hold an item within `radius` of x: only the columns
+  // of cells (fixed first two indices) the ball reaches, and in each only the cells its chord
+  // spans, so a ball scans about half the cells of its bounding block. Conservative by 1e-9 cells
+  // against rounding. At most (2 radius / cell size + 2)^2 ranges.
+  template <class Visitor>
+  void for_each_run_in_ball(const Vec3& x, double radius, Visitor&& visit) const {
+    const double margin = 1e-9 * cell_size_;
+    const double r = radius + margin;
+    std::array<long, 3> lo{}, hi{};
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::max(0L, static_cast<long>(std::floor((x[d] - r - origin_[d]) / cell_size_)));
+      hi[d] = std::min(dims_[d] - 1,
+                       static_cast<long>(std::floor((x[d] + r - origin_[d]) / cell_size_)));
+      if (lo[d] > hi[d]) return;
+    }
+    // Distance from x to the slab of cells with index c along d (0 inside it), less the margin.
+    const auto gap = [&](int d, long c) {
+      const double low = origin_[d] + static_cast<double>(c) * cell_size_;
+      return std::max(0.0, std::max(low - x[d], x[d] - (low + cell_size_)) - margin);
+    };
+    for (long i = lo[0]; i <= hi[0]; ++i) {
+      const double gx = gap(0, i);
+      for (long j = lo[1]; j <= hi[1]; ++j) {
+        const double gy = gap(1, j);
+        const double chord2 = r * r - gx * gx - gy * gy;
+        if (chord2 < 0.0) continue;
+        const double h = std::sqrt(chord2);
+        const long k0 =
+            std::max(lo[2], static_cast<long>(std::floor((x[2] - h - origin_[2]) / cell_size_)));
+        const long k1 =
+            std::min(hi[2], static_cast<long>(std::floor((x[2] + h - origin_[2]) / cell_size_)));
+        if (k0 > k1) continue;
+        const long row = (i * dims_[1] + j) * dims_[2];
+        const int begin = cell_start_[row + k0], end = cell_start_[row + k1 + 1];
+        if (end > begin) visit(begin, end);
+      }
+    }
+  }
+
   // Item indices sorted by cell (stable in the index within a cell).
   const std::vector<int>& items() const { return items_; }
 

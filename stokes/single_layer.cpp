@@ -25,7 +25,7 @@ constexpr double kInv8Pi = 1.0 / (8.0 * std::numbers::pi);
 // Cells of the blended point set per largest blending radius: finer cells fit the scanned block
 // (2 halo + 1 cells wide) closer to a target's ball, at more (shorter) runs per target.
 constexpr int kPointCellsPerRadius = 4;
-constexpr int kMaxPointRuns = (2 * kPointCellsPerRadius + 1) * (2 * kPointCellsPerRadius + 1);
+constexpr int kMaxPointRuns = (2 * kPointCellsPerRadius + 2) * (2 * kPointCellsPerRadius + 2);
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
@@ -93,14 +93,11 @@ struct SingleLayerOperator::Workspace {
   std::vector<double> cx, cy, cz, cdiam2;
   // and the blended point set of near_field.hpp (7 M quadrature points, then N nodes with
   // negated weights) with cell size rho_max / kPointCellsPerRadius, its SoA copy sorted by cell,
-  // padded by one vector. A target scans the cells within its own rho (point_halo), so targets
-  // with small elements (the spheroid's poles) do not scan the largest elements' ball.
+  // padded by one vector. A target scans the cells its own ball r < rho reaches
+  // (for_each_run_in_ball), so targets with small elements (the spheroid's poles) do not scan the
+  // largest elements' ball, and none scans the corners of its bounding block.
   Eigen::Matrix3Xd near_points;
   ElementGrid point_grid;
-  int point_halo(double rho) const {
-    return std::clamp(static_cast<int>(std::ceil(kPointCellsPerRadius * rho / far_blend_radius)), 1,
-                      kPointCellsPerRadius);
-  }
   std::vector<double> px, py, pz, pfx, pfy, pfz;
   std::vector<float> mixed_scratch;  // float sources of the mixed-precision far field
   std::vector<PointBuffer> close_points;  // per OpenMP thread: the adaptive points of one target
@@ -414,8 +411,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     if (!w.sphere) {
       std::array<PointRange, kMaxPointRuns> ranges;
       int range_count = 0;
-      w.point_grid.for_each_run(x, w.point_halo(rho),
-                                [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
+      w.point_grid.for_each_run_in_ball(
+          x, rho, [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
       const std::array<double, 3> local =
           blended_point_sum(points, ranges.data(), range_count, x.x(), x.y(), x.z(), inv_rho2);
       acc += Vec3(local[0], local[1], local[2]);
