@@ -1,5 +1,5 @@
 capsflow_add_test(stokes_unit_tests LABEL unit
-  SOURCES quadrature_test.cpp single_layer_test.cpp sphere_surface_test.cpp
+  SOURCES quadrature_test.cpp single_layer_test.cpp sphere_surface_test.cpp element_grid_test.cpp
   LIBS capsflow_stokes)
 # The far-field kernel at every dispatched instruction set (Highway's DisableTargets).
 find_package(hwy REQUIRED)
