@@ -39,6 +39,10 @@ target_compile_options(capsflow_options INTERFACE -Wall -Wextra)
 target_link_libraries(capsflow_options INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 if(CAPSFLOW_NATIVE)
   target_compile_options(capsflow_options INTERFACE -march=native)
+  # Highway 1.0.3 (Debian 12) leaves AVX3_DL out of its attainable targets even when the baseline
+  # has it (its check reads an undefined HWY_BASELINE), and then stops with "best baseline should
+  # be included in dynamic targets" on CPUs with AVX-512 VNNI/VBMI2; asking for AVX3_DL fixes it.
+  target_compile_definitions(capsflow_options INTERFACE HWY_WANT_AVX3_DL)
 endif()
 if(CAPSFLOW_SANITIZE)
   target_compile_options(capsflow_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -107,7 +107,8 @@ TEST(BodyAcceleration, RandomAmplitudesScaleEachDirection) {
     const Eigen::Vector3d b = random.total(i, 0.0);
     EXPECT_EQ(b.x(), 2.0 * k[0]);
     EXPECT_EQ(b.y(), 0.0);
-    EXPECT_EQ(b.z(), -1.0 + 5.0 * k[2]);
+    // Equal to rounding: with -march=native the compiler may fuse one side into an FMA.
+    EXPECT_DOUBLE_EQ(b.z(), -1.0 + 5.0 * k[2]);
   }
 }
 
