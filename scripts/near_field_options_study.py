@@ -6,12 +6,12 @@ solver.near_distance; angular_points: the polar rule of the singular elements; s
 the adaptive rule of the close ones), the others at their defaults. For each value: the drag of the capsule's 3:1 prolate spheroid along and across its axis
 against Oberbeck / Chwang & Wu (the closed forms of tests/stokes/rigid_body_test.cpp), the
 translating-sphere identity (uniform traction F / A on a sphere gives U = F / (6 pi a)), and the
-time of one apply_self on the level-4 spheroid (the membrane operator of a paper-resolution
+time of one apply_self on the level-4 spheroid (--time-level) (the membrane operator of a paper-resolution
 step; median of repeated calls, density sign flipped between calls so each call prepares anew).
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/near_field_options_study.py
            [--vary near_distance=1.5,2,2.5,3,4] [--levels 3,4 (or "": times only)] [--repeats 7]
-           [--json OUT]
+           [--time-level 4] [--json OUT]
 Run it with OMP_NUM_THREADS=1 on a quiet machine: the times are compared with each other.
 """
 import argparse
@@ -75,14 +75,15 @@ def apply_time(options, repeats, level=4, aspect=3.0):
     return statistics.median(times)
 
 
-def main():
+def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--vary", default="near_distance=1.5,2,2.5,3,4",
                         help="OPTION=v1,v2,...: near_distance, angular_points or subdivision_ratio")
     parser.add_argument("--levels", default="3,4")
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--time-level", type=int, default=4, help="spheroid level of the timed apply_self")
     parser.add_argument("--json", help="write the table here as JSON")
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     name, _, values = args.vary.partition("=")
     kinds = {"near_distance": float, "angular_points": int, "subdivision_ratio": float}
     if name not in kinds or not values:
@@ -92,7 +93,8 @@ def main():
     rows = []
     for value in settings:
         options = {name: value}
-        row = {name: value, "apply_self_level4_ms": 1e3 * apply_time(options, args.repeats)}
+        row = {name: value,
+               f"apply_self_level{args.time_level}_ms": 1e3 * apply_time(options, args.repeats, args.time_level)}
         for level in levels:
             axial, transverse = drag_errors(level, options)
             row[f"spheroid_drag_axial_level{level}"] = axial

@@ -3,7 +3,8 @@ set(CAPSFLOW_PYTEST_FILES
   test_arrays.py
   test_operators.py
   test_run.py
-  test_analysis.py)
+  test_analysis.py
+  test_near_field_options_study.py)
 foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
   get_filename_component(stem ${file} NAME_WE)
   add_test(NAME python.${stem}
