@@ -3,11 +3,14 @@
 
 Varies one option of stokes/single_layer.hpp at a time (near_distance: the blending radius,
 solver.near_distance; angular_points: the polar rule of the singular elements; subdivision_ratio:
-the adaptive rule of the close ones), the others at their defaults. For each value: the drag of the capsule's 3:1 prolate spheroid along and across its axis
-against Oberbeck / Chwang & Wu (the closed forms of tests/stokes/rigid_body_test.cpp), the
-translating-sphere identity (uniform traction F / A on a sphere gives U = F / (6 pi a)), and the
-time of one apply_self on the level-4 spheroid (--time-level) (the membrane operator of a paper-resolution
-step; median of repeated calls, density sign flipped between calls so each call prepares anew).
+the adaptive rule of the close ones), the others at their defaults. For each value: the drag of
+the capsule's 3:1 prolate spheroid along and across its axis against Oberbeck / Chwang & Wu (the
+closed forms of tests/stokes/rigid_body_test.cpp), the translating-sphere identity (uniform
+traction F / A on a sphere gives U = F / (6 pi a)), the change of the velocities against a
+converged near-singular rule (quadrature_change), the curved sphere's error at targets 0.01 radii
+off the surface (near_singular_error), and the time of one apply_self on the level-4 spheroid
+(--time-level; the membrane operator of a paper-resolution step; median of repeated calls,
+density sign flipped between calls so each call prepares anew).
 
 Usage: PYTHONPATH=build/python /usr/bin/python3 scripts/near_field_options_study.py
            [--vary near_distance=1.5,2,2.5,3,4] [--levels 3,4 (or "": times only)] [--repeats 7]
@@ -60,11 +63,54 @@ def sphere_translation_error(level, options, radius=1.5):
     return float(np.max(np.linalg.norm(u - exact[:, None], axis=0)) / np.linalg.norm(exact))
 
 
+def smooth_density(nodes):
+    return np.vstack([np.sin(3 * nodes[2]) + 0.5, nodes[0] * nodes[1] + 0.2, np.cos(nodes[0]) * nodes[2]])
+
+
+def quadrature_change(level, options, aspect=3.0):
+    """Largest change of apply_self on the 3:1 spheroid against the same options with a
+    converged near-singular rule (subdivision_ratio 4), relative to the largest velocity."""
+    mesh = capsflow.prolate_spheroid(level, aspect, "z")
+    density = smooth_density(np.asarray(mesh.nodes))
+    u = capsflow.SingleLayerOperator(mesh, **options).apply_self(density)
+    u_ref = capsflow.SingleLayerOperator(mesh, **{**options, "subdivision_ratio": 4.0}).apply_self(density)
+    return float(np.max(np.linalg.norm(u - u_ref, axis=0)) / np.max(np.linalg.norm(u_ref, axis=0)))
+
+
+def near_singular_error(options, level=4, gap=0.01, radius=1.5):
+    """Curved-element sphere with uniform traction, targets `gap` radii inside and outside the
+    surface, against the translating-sphere field: on curved
+    elements the geometry is exact and only the near-singular quadrature error is left."""
+    mesh = capsflow.icosphere(level, radius)
+    op = capsflow.SingleLayerOperator(mesh, curved=True, **options)
+    nodes, tri = np.asarray(mesh.nodes), np.asarray(mesh.triangles)
+    # Above the element centroids and the edge midpoints, as SingleLayerVerification's test.
+    directions = np.hstack([nodes[:, tri[0]] + nodes[:, tri[1]] + nodes[:, tri[2]],
+                            nodes[:, tri[0]] + nodes[:, tri[1]]])
+    directions /= np.linalg.norm(directions, axis=0)
+    force = np.array([0.2, -0.4, 1.0])
+    density = np.repeat((force / (4 * math.pi * radius**2))[:, None], nodes.shape[1], axis=1)
+    scale = np.linalg.norm(force) / (6 * math.pi * radius)
+    worst = 0.0
+    for side in (1.0, -1.0):
+        r = radius * (1.0 + side * gap)
+        u = op.apply_to_points(density, directions * r)
+        if side < 0:  # inside: the rigid translation F / (6 pi a)
+            exact = np.repeat((force / (6 * math.pi * radius))[:, None], u.shape[1], axis=1)
+        else:  # outside: Stokeslet plus source doublet of the translating sphere
+            xh = directions
+            f_dot = force @ xh
+            exact = (force[:, None] * (1 / r + radius**2 / (3 * r**3)) +
+                     xh * f_dot * (1 / r - radius**2 / r**3)) / (8 * math.pi)
+        worst = max(worst, float(np.max(np.linalg.norm(u - exact, axis=0))) / scale)
+    return worst
+
+
 def apply_time(options, repeats, level=4, aspect=3.0):
     mesh = capsflow.prolate_spheroid(level, aspect, "z")
     op = capsflow.SingleLayerOperator(mesh, **options)
     nodes = np.asarray(mesh.nodes)
-    density = np.vstack([np.sin(3 * nodes[2]), nodes[0] * nodes[1], np.cos(nodes[0])])
+    density = smooth_density(nodes)
     op.apply_self(density)  # warm-up: buffers sized once
     times = []
     for _ in range(repeats):
@@ -100,6 +146,9 @@ def main(argv=None):
             row[f"spheroid_drag_axial_level{level}"] = axial
             row[f"spheroid_drag_transverse_level{level}"] = transverse
             row[f"sphere_translation_level{level}"] = sphere_translation_error(level, options)
+            row[f"quadrature_change_level{level}"] = quadrature_change(level, options)
+        if levels:
+            row["near_singular_curved_level4_gap0.01"] = near_singular_error(options)
         rows.append(row)
         print(json.dumps(row), flush=True)
     if args.json:
