@@ -11,9 +11,8 @@ namespace capsflow::bench {
 // mask (compare + select, 2), 1/r^3 (2), (r.w)/r^3 (1 mul + 2 FMA + 1 mul), accumulation (6 FMA).
 inline constexpr double kFarFieldOpsPerPair = 27.0;
 // The double kernel where only AVX2 is available: the estimate costs 3 (demote to float,
-// vrsqrtps, promote) and its correction 7 (to e^4; stokes/stokeslet_simd-inl.h), so 30. These
-// are floating-point operations for the two FMA ports (AVX2 has no third), so the AVX2 floor is
-// the AVX2 FMA rate / 30.
+// vrsqrtps, promote) and its correction 7 (to e^4; stokes/stokeslet_simd-inl.h), so 30, all on
+// the ports that execute 256-bit FMAs; the AVX2 floor is FmaPeakAvx2's rate / 30.
 inline constexpr double kFarFieldAvx2OpsPerPair = 30.0;
 // The same for the mixed kernel in single precision: one Newton step (4) instead of the
 // correction (6), plus the per-chunk promotion to double, which is amortised and not counted.
