@@ -51,13 +51,9 @@ def drag_errors(level, options, aspect=3.0):
 def sphere_translation_error(level, options, radius=1.5):
     mesh = capsflow.icosphere(level, radius)
     op = capsflow.SingleLayerOperator(mesh, **options)
-    nodes = np.asarray(mesh.nodes)
     # Exact total force on the polyhedron (its area is below 4 pi a^2 by O(h^2)).
-    tri = np.asarray(mesh.triangles)
-    p0, p1, p2 = nodes[:, tri[0]], nodes[:, tri[1]], nodes[:, tri[2]]
-    area = 0.5 * np.linalg.norm(np.cross(p1 - p0, p2 - p0, axis=0), axis=0).sum()
     force = np.array([0.2, -0.4, 1.0])
-    density = np.repeat((force / area)[:, None], nodes.shape[1], axis=1)
+    density = np.repeat((force / mesh.surface_area())[:, None], mesh.node_count, axis=1)
     u = op.apply_self(density)
     exact = force / (6 * math.pi * radius)
     return float(np.max(np.linalg.norm(u - exact[:, None], axis=0)) / np.linalg.norm(exact))

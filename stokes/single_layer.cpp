@@ -22,8 +22,10 @@ namespace capsflow {
 namespace {
 
 constexpr double kInv8Pi = 1.0 / (8.0 * std::numbers::pi);
-// Cells of the blended point set per largest blending radius: finer cells fit the scanned block
-// (2 halo + 1 cells wide) closer to a target's ball, at more (shorter) runs per target.
+// Cells of the blended point set per largest blending radius: finer cells fit the scanned cells
+// closer to a target's ball, at more (shorter) runs per target. A ball (rho <= the largest
+// radius) spans at most 2 kPointCellsPerRadius + 2 cells per axis, so at most that squared runs
+// (ElementGrid::for_each_run_in_ball).
 constexpr int kPointCellsPerRadius = 4;
 constexpr int kMaxPointRuns = (2 * kPointCellsPerRadius + 2) * (2 * kPointCellsPerRadius + 2);
 

@@ -57,7 +57,7 @@ TEST(CapsuleModel, CoarserSubdivisionChangesVelocitiesAtTheQuadratureLevelOnly) 
   const double change = (coarse - fine).cwiseAbs().maxCoeff() / fine.cwiseAbs().maxCoeff();
   std::printf("subdivision_ratio 0.75 vs 1: %.2e\n", change);
   EXPECT_GT(change, 0.0);
-  EXPECT_LT(change, 1e-4);
+  EXPECT_LT(change, 2e-5);
 }
 
 TEST(CapsuleModel, ReferenceStateWithoutLoadIsAtRest) {

@@ -25,7 +25,7 @@ def test_level_2_errors_are_small_and_each_option_changes_them():
         assert study.drag_errors(2, options) != base, options
 
 
-def test_table_rows_name_the_varied_value(tmp_path, capsys):
+def test_table_rows_name_the_varied_value(tmp_path):
     out = tmp_path / "study.json"
     study.main(["--vary", "subdivision_ratio=0.75,1", "--levels", "1", "--repeats", "1",
                 "--time-level", "1", "--json", str(out)])
