@@ -241,6 +241,8 @@ SimulationConfig read(const toml::table& root) {
     c.solver.precision = s.choice("precision", c.solver.precision, {"double", "mixed"});
     c.solver.sphere_geometry =
         s.choice("sphere_geometry", c.solver.sphere_geometry, {"curved", "flat"});
+    c.solver.remove_uniform_pressure =
+        s.boolean("remove_uniform_pressure", c.solver.remove_uniform_pressure);
     s.reject_unknown();
   }
   {
@@ -320,7 +322,8 @@ std::string to_toml(const SimulationConfig& c) {
                              {"near_distance", c.solver.near_distance},
                              {"subdivision_ratio", c.solver.subdivision_ratio},
                              {"precision", c.solver.precision},
-                             {"sphere_geometry", c.solver.sphere_geometry}}},
+                             {"sphere_geometry", c.solver.sphere_geometry},
+                             {"remove_uniform_pressure", c.solver.remove_uniform_pressure}}},
       {"run", toml::table{{"seed", static_cast<std::int64_t>(c.run.seed)},
                           {"realization", static_cast<std::int64_t>(c.run.realization)},
                           {"initial_state", c.run.initial_state}}},

@@ -13,7 +13,8 @@
 //   [time]     dt, t_end, integrator
 //   [output]   trajectory_every, snapshot_every, checkpoint_every, checkpoint_seconds, fit_window,
 //              rigid_velocity_every
-//   [solver]   volume_correction, near_distance, subdivision_ratio, precision, sphere_geometry
+//   [solver]   volume_correction, near_distance, subdivision_ratio, precision, sphere_geometry,
+//              remove_uniform_pressure
 //   [run]      seed, realization, initial_state
 #include <array>
 #include <cstdint>
@@ -86,6 +87,7 @@ struct SolverConfig {
   double subdivision_ratio = 1.0;
   std::string precision = "double";  // far-field pair arithmetic: "double" or "mixed" (float pairs)
   std::string sphere_geometry = "curved";  // rigid sphere's elements: "curved" (on the sphere) or "flat"
+  bool remove_uniform_pressure = false;    // drop the density's uniform-pressure part (stokes/uniform_pressure.hpp)
 };
 
 struct RunConfig {

@@ -5,6 +5,7 @@
 
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "stokes/uniform_pressure.hpp"
 
 namespace capsflow {
 
@@ -78,6 +79,7 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
 
   nodal_area_ = nodal_areas(membrane_);
   density_ = load_.array().rowwise() / nodal_area_.transpose().array();
+  if (setup_.remove_uniform_pressure) remove_uniform_pressure(membrane_, nodal_area_, density_);
   membrane_operator_.apply_self(x, density_, velocity_);
 
   Vec3 sphere_velocity = Vec3::Zero(), sphere_omega = Vec3::Zero();

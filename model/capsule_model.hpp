@@ -4,7 +4,8 @@
 //   1. assembles the membrane's nodal loads F = -dE/dx (Skalak/neo-Hookean + Helfrich + springs)
 //      and the density load of the light inner fluid, -(b.(x - r_c)) n, integrated exactly against
 //      the hat functions on each flat triangle (so it sums to -V_h b; r_c the current volume centre),
-//   2. takes the single-layer density f_m = F / A (A the current nodal area),
+//   2. takes the single-layer density f_m = F / A (A the current nodal area), optionally without
+//      its uniform-pressure part, which the exact operator ignores (stokes/uniform_pressure.hpp),
 //   3. solves the rigid sphere's mobility problem with the membrane's flow as background:
 //      int_R f_r dS = V0 b + F_springs, int_R (x - x_r) x f_r dS = T_springs (V0 = the membrane's
 //      discrete reference volume, so the net force on the fluid is (V0 - V_h(t)) b),
@@ -40,6 +41,7 @@ struct CapsuleSetup {
   BackgroundFlow flow;
   SingleLayerOptions single_layer;
   bool volume_correction = false;     // see CapsuleModel::correct_volume
+  bool remove_uniform_pressure = false;  // stokes/uniform_pressure.hpp
 };
 
 // What one evaluation produced besides dy/dt, for diagnostics and output.

@@ -6,7 +6,8 @@ add_library(capsflow_stokes
   near_field.cpp
   sphere_surface.cpp
   single_layer.cpp
-  rigid_body.cpp)
+  rigid_body.cpp
+  uniform_pressure.cpp)
 # Highway (Debian's libhwy-dev) for the explicit-SIMD kernels, dispatched at run time
 # (far_field.cpp, near_field.cpp); no fast-math flag anywhere.
 find_package(hwy REQUIRED)

@@ -60,6 +60,40 @@ TEST(CapsuleModel, CoarserSubdivisionChangesVelocitiesAtTheQuadratureLevelOnly) 
   EXPECT_LT(change, 2e-5);
 }
 
+// solver.remove_uniform_pressure changes what the exact operator ignores only, so on a fixed
+// deformed state the change it makes shrinks at second order once the mesh resolves the shape
+// (measured relative change at levels 1-5: 2.4e-3, 1.1e-3, 5.4e-4, 1.06e-4, 2.2e-5; orders 1.1,
+// 1.0, 2.4, 2.3, the single layer's own pre-asymptotic pattern, uniform_pressure_test.cpp).
+TEST(CapsuleModel, RemovingTheUniformPressureChangesVelocitiesAtTheDiscretisationLevel) {
+  auto change = [](int level) {
+    auto velocities = [level](bool remove) {
+      SimulationConfig config = parse_simulation_config(
+          "[mesh]\nmembrane_level = " + std::to_string(level) + "\nsphere_level = 1\n[solver]\n" +
+          "remove_uniform_pressure = " + (remove ? "true" : "false") + "\n");
+      CapsuleModel model(make_capsule_setup(config));
+      EXPECT_EQ(model.setup().remove_uniform_pressure, remove);
+      Eigen::VectorXd y = model.initial_state();
+      auto x = model.layout().membrane(y);
+      x.row(0) += 0.1 * x.row(2);
+      x *= 1.01;  // inflated: the membrane's tension adds a uniform pressure
+      model.layout().set_sphere_centre(y, Vec3(0.02, -0.01, -0.15));
+      Eigen::VectorXd dydt(y.size());
+      model.evaluate(y, Vec3(3.0, -2.0, 10.0), dydt);
+      return dydt;
+    };
+    const Eigen::VectorXd kept = velocities(false), removed = velocities(true);
+    return (removed - kept).norm() / kept.norm();
+  };
+  double previous = 0.0;
+  for (int level = 3; level <= 5; ++level) {
+    const double c = change(level);
+    std::printf("level %d: relative change %.3e\n", level, c);
+    EXPECT_GT(c, 0.0);
+    if (level > 3) EXPECT_GT(std::log2(previous / c), 1.8) << "level " << level;
+    previous = c;
+  }
+}
+
 TEST(CapsuleModel, ReferenceStateWithoutLoadIsAtRest) {
   SimulationConfig config = coarse_config();
   CapsuleModel model(make_capsule_setup(config));

@@ -7,7 +7,7 @@ capsflow_add_test(far_field_tests LABEL unit
   SOURCES far_field_test.cpp
   LIBS capsflow_stokes hwy::hwy)
 capsflow_add_test(stokes_verification_tests LABEL verification
-  SOURCES single_layer_verification_test.cpp
+  SOURCES single_layer_verification_test.cpp uniform_pressure_test.cpp
   LIBS capsflow_stokes)
 capsflow_add_test(stokes_integration_tests LABEL integration
   SOURCES rigid_body_test.cpp
