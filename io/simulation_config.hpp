@@ -87,7 +87,7 @@ struct SolverConfig {
   double subdivision_ratio = 1.0;
   std::string precision = "double";  // far-field pair arithmetic: "double" or "mixed" (float pairs)
   std::string sphere_geometry = "curved";  // rigid sphere's elements: "curved" (on the sphere) or "flat"
-  bool remove_uniform_pressure = false;    // drop the density's uniform-pressure part (stokes/uniform_pressure.hpp)
+  bool remove_uniform_pressure = true;     // drop the density's uniform-pressure part (stokes/uniform_pressure.hpp)
 };
 
 struct RunConfig {

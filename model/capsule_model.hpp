@@ -41,7 +41,7 @@ struct CapsuleSetup {
   BackgroundFlow flow;
   SingleLayerOptions single_layer;
   bool volume_correction = false;     // see CapsuleModel::correct_volume
-  bool remove_uniform_pressure = false;  // stokes/uniform_pressure.hpp
+  bool remove_uniform_pressure = true;   // stokes/uniform_pressure.hpp
 };
 
 // What one evaluation produced besides dy/dt, for diagnostics and output.
