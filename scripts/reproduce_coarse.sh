@@ -6,7 +6,8 @@
 # the settling transient (the sphere sinks onto its springs), so deterministic runs go to t = 40
 # and are fitted over 25 <= t <= 40, each against an unforced run of the same mesh and dt.
 # These runs predate the examples' horizontal axis (stop 13): they set capsule.axis=z unless a run
-# says otherwise.
+# says otherwise. They also predate the uniform-pressure removal (stop 16): REMOVE_UNIFORM_PRESSURE=true
+# reruns them with the current default instead.
 set -euo pipefail
 build="$(realpath "${1:-build}")"
 out="${2:-runs}"
@@ -14,7 +15,8 @@ examples="$(realpath "$(dirname "$0")/../examples")"
 scripts="$(realpath "$(dirname "$0")")"
 mkdir -p "$out" && cd "$out"
 capsflow="$build/apps/capsflow"
-geometry=(--set solver.sphere_geometry="${SPHERE_GEOMETRY:-flat}")
+geometry=(--set solver.sphere_geometry="${SPHERE_GEOMETRY:-flat}"
+          --set solver.remove_uniform_pressure="${REMOVE_UNIFORM_PRESSURE:-false}")
 level1=(--set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=5e-4 --set time.t_end=50
         --set output.fit_window=[15,50] --set output.trajectory_every=10 --set output.snapshot_every=10000
         --set solver.volume_correction=true "${geometry[@]}" --set capsule.axis=z)
