@@ -33,6 +33,7 @@ CapsuleModel::CapsuleModel(CapsuleSetup setup)
   density_.resize(3, n);
   velocity_.resize(3, n);
   scratch_.resize(3, n);
+  normal_integrals_.resize(3, n);
   nodal_area_.resize(n);
 }
 
@@ -79,7 +80,10 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
 
   nodal_area_ = nodal_areas(membrane_);
   density_ = load_.array().rowwise() / nodal_area_.transpose().array();
-  if (setup_.remove_uniform_pressure) remove_uniform_pressure(membrane_, nodal_area_, density_);
+  if (setup_.remove_uniform_pressure) {
+    nodal_normal_integrals(membrane_, normal_integrals_);
+    remove_uniform_pressure(normal_integrals_, nodal_area_, density_);
+  }
   membrane_operator_.apply_self(x, density_, velocity_);
 
   Vec3 sphere_velocity = Vec3::Zero(), sphere_omega = Vec3::Zero();

@@ -96,7 +96,7 @@ class CapsuleModel {
 
   // Scratch, sized once.
   SurfaceMesh membrane_;
-  Eigen::Matrix3Xd load_, density_, velocity_, sphere_background_, scratch_;
+  Eigen::Matrix3Xd load_, density_, velocity_, sphere_background_, scratch_, normal_integrals_;
   Eigen::VectorXd nodal_area_;
   CapsuleEvaluation last_;
 };

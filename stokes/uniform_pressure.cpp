@@ -2,9 +2,10 @@
 
 namespace capsflow {
 
-Eigen::Matrix3Xd nodal_normal_integrals(const SurfaceMesh& surface) {
+void nodal_normal_integrals(const SurfaceMesh& surface, Eigen::Matrix3Xd& integrals) {
   const Eigen::Matrix3Xd& x = surface.nodes;
-  Eigen::Matrix3Xd integrals = Eigen::Matrix3Xd::Zero(3, x.cols());
+  integrals.resize(3, x.cols());
+  integrals.setZero();
   for (Eigen::Index k = 0; k < surface.triangle_count(); ++k) {
     const int i0 = surface.triangles(0, k), i1 = surface.triangles(1, k), i2 = surface.triangles(2, k);
     // int_T phi_i n dS = A n / 3 on a flat triangle; A n = (x1 - x0) x (x2 - x0) / 2.
@@ -13,12 +14,10 @@ Eigen::Matrix3Xd nodal_normal_integrals(const SurfaceMesh& surface) {
     integrals.col(i1) += third;
     integrals.col(i2) += third;
   }
-  return integrals;
 }
 
-double remove_uniform_pressure(const SurfaceMesh& surface, const Eigen::VectorXd& nodal_area,
-                               Eigen::Matrix3Xd& density) {
-  const Eigen::Matrix3Xd normal_integrals = nodal_normal_integrals(surface);
+double remove_uniform_pressure(const Eigen::Matrix3Xd& normal_integrals,
+                               const Eigen::VectorXd& nodal_area, Eigen::Matrix3Xd& density) {
   // n_i = N_i / A_i; c = sum A_i f_i . n_i / sum A_i n_i . n_i = sum f_i . N_i / sum |N_i|^2 / A_i.
   double projection = 0.0, norm = 0.0;
   for (Eigen::Index i = 0; i < density.cols(); ++i) {

@@ -16,11 +16,12 @@
 
 namespace capsflow {
 
-// The nodal normals N_i = int_S phi_i n dS of a closed flat-triangle surface (3 x N).
-Eigen::Matrix3Xd nodal_normal_integrals(const SurfaceMesh& surface);
+// The nodal normals N_i = int_S phi_i n dS of a closed flat-triangle surface, written into
+// integrals (3 x N; resized only if its size differs, so a reused buffer allocates nothing).
+void nodal_normal_integrals(const SurfaceMesh& surface, Eigen::Matrix3Xd& integrals);
 
-// Subtracts c n_i from density (3 x N, force per area at the nodes; nodal_area A_i) and returns c.
-double remove_uniform_pressure(const SurfaceMesh& surface, const Eigen::VectorXd& nodal_area,
-                               Eigen::Matrix3Xd& density);
+// Subtracts c n_i = c N_i / A_i from density (3 x N, force per area at the nodes) and returns c.
+double remove_uniform_pressure(const Eigen::Matrix3Xd& normal_integrals,
+                               const Eigen::VectorXd& nodal_area, Eigen::Matrix3Xd& density);
 
 }  // namespace capsflow

@@ -89,7 +89,9 @@ TEST(CapsuleModel, RemovingTheUniformPressureChangesVelocitiesAtTheDiscretisatio
     const double c = change(level);
     std::printf("level %d: relative change %.3e\n", level, c);
     EXPECT_GT(c, 0.0);
-    if (level > 3) EXPECT_GT(std::log2(previous / c), 1.8) << "level " << level;
+    if (level > 3) {
+      EXPECT_GT(std::log2(previous / c), 1.8) << "level " << level;
+    }
     previous = c;
   }
 }

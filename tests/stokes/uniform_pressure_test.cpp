@@ -24,15 +24,21 @@ SurfaceMesh deformed_spheroid(int level) {
   return mesh;
 }
 
+Eigen::Matrix3Xd normal_integrals(const SurfaceMesh& mesh) {
+  Eigen::Matrix3Xd integrals;
+  nodal_normal_integrals(mesh, integrals);
+  return integrals;
+}
+
 Eigen::Matrix3Xd nodal_normals(const SurfaceMesh& mesh) {
-  return nodal_normal_integrals(mesh).array().rowwise() / nodal_areas(mesh).transpose().array();
+  return normal_integrals(mesh).array().rowwise() / nodal_areas(mesh).transpose().array();
 }
 
 // On a closed polyhedron sum_i N_i = int n dS = 0 and sum_i x_i . N_i = int x . n dS = 3 V
 // (phi_i sum to one and interpolate x exactly), so both hold to round-off.
 TEST(UniformPressure, NodalNormalIntegralsCloseTheSurfaceAndGiveItsVolume) {
   const SurfaceMesh mesh = deformed_spheroid(2);
-  const Eigen::Matrix3Xd integrals = nodal_normal_integrals(mesh);
+  const Eigen::Matrix3Xd integrals = normal_integrals(mesh);
   EXPECT_LT(integrals.rowwise().sum().norm(), 1e-14);
   const double three_volume = (mesh.nodes.array() * integrals.array()).sum();
   EXPECT_NEAR(three_volume, 3.0 * enclosed_volume(mesh), 1e-13);
@@ -62,7 +68,7 @@ TEST(UniformPressure, RemovalTakesOutTheUniformPressureAndKeepsForceAndTorque) {
     return r;
   };
   const Eigen::Matrix<double, 6, 1> before = force_and_torque(density);
-  EXPECT_NEAR(remove_uniform_pressure(mesh, area, density), 2.5, 1e-12);
+  EXPECT_NEAR(remove_uniform_pressure(normal_integrals(mesh), area, density), 2.5, 1e-12);
   EXPECT_LT((density - g).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((force_and_torque(density) - before).norm(), 1e-12);
 }
@@ -81,7 +87,9 @@ TEST(UniformPressure, SingleLayerOfTheNodalNormalsVanishesAtSecondOrder) {
     const Eigen::VectorXd area = nodal_areas(mesh);
     const double rms = std::sqrt(velocity.colwise().squaredNorm().dot(area) / area.sum());
     std::printf("level %d: rms |S n| = %.3e\n", level, rms);
-    if (level > 3) EXPECT_GT(std::log2(previous / rms), 1.8) << "level " << level;
+    if (level > 3) {
+      EXPECT_GT(std::log2(previous / rms), 1.8) << "level " << level;
+    }
     previous = rms;
   }
 }
