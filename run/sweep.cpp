@@ -25,7 +25,8 @@ std::string value_text(const toml::node& node) {
   return out.str();
 }
 
-std::vector<std::string> parameter_values(const std::string& key, const toml::node& node) {
+// The values of one swept key; table ("parameters" or "together") names it in errors.
+std::vector<std::string> parameter_values(const std::string& table, const std::string& key, const toml::node& node) {
   std::vector<std::string> values;
   const bool amplitude = key == "forcing.amplitude";
   if (const toml::array* list = node.as_array()) {
@@ -44,7 +45,7 @@ std::vector<std::string> parameter_values(const std::string& key, const toml::no
     const std::string scale = (*range)["scale"].value_or(std::string("linear"));
     if (!from || !to || !count || *count < 1 || (scale != "linear" && scale != "log") ||
         (scale == "log" && (*from <= 0 || *to <= 0))) {
-      throw ConfigError("parameters." + key + " range needs from, to (> 0 for log), count >= 1 and scale \"linear\" or \"log\"");
+      throw ConfigError(table + "." + key + " range needs from, to (> 0 for log), count >= 1 and scale \"linear\" or \"log\"");
     }
     for (std::int64_t i = 0; i < *count; ++i) {
       const double s = *count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(*count - 1);
@@ -54,9 +55,9 @@ std::vector<std::string> parameter_values(const std::string& key, const toml::no
       values.push_back(amplitude ? "[" + std::string(buffer) + ", " + buffer + ", " + buffer + "]" : buffer);
     }
   } else {
-    throw ConfigError("parameters." + key + " must be a list of values or a range table {from, to, count, scale}");
+    throw ConfigError(table + "." + key + " must be a list of values or a range table {from, to, count, scale}");
   }
-  if (values.empty()) throw ConfigError("parameters." + key + " has no values");
+  if (values.empty()) throw ConfigError(table + "." + key + " has no values");
   return values;
 }
 
@@ -72,8 +73,10 @@ SweepPlan load_sweep_plan(const fs::path& path) {
   SweepPlan plan;
   for (const auto& [k, v] : root) {
     const std::string key(k.str());
-    if (key != "base" && key != "realizations" && key != "jobs" && key != "out" && key != "set" && key != "parameters") {
-      throw ConfigError(path.string() + ": unknown key \"" + key + "\"; allowed: base, realizations, jobs, out, set, parameters");
+    if (key != "base" && key != "realizations" && key != "jobs" && key != "out" && key != "set" && key != "parameters" &&
+        key != "together") {
+      throw ConfigError(path.string() + ": unknown key \"" + key +
+                        "\"; allowed: base, realizations, jobs, out, set, parameters, together");
     }
   }
   if (const auto base = root["base"].value<std::string>(); base && !base->empty()) plan.base_config = path.parent_path() / *base;
@@ -89,18 +92,54 @@ SweepPlan load_sweep_plan(const fs::path& path) {
       plan.overrides.push_back(*s);
     }
   }
+  // Each axis of the product is a list of fragments; a fragment gives values to one or more keys.
+  std::vector<std::vector<std::vector<std::string>>> axes;
   const toml::table* parameters = root["parameters"].as_table();
-  if (!parameters || parameters->empty()) throw ConfigError(path.string() + ": [parameters] must list at least one key");
-  std::vector<std::vector<std::string>> axes;
-  for (const auto& [k, v] : *parameters) {
-    plan.keys.emplace_back(k.str());
-    axes.push_back(parameter_values(plan.keys.back(), v));
+  const toml::table* together = root["together"].as_table();
+  if (root.contains("parameters") && !parameters) throw ConfigError(path.string() + ": parameters must be a table");
+  if (root.contains("together") && !together) throw ConfigError(path.string() + ": together must be a table");
+  if ((!parameters || parameters->empty()) && (!together || together->empty())) {
+    throw ConfigError(path.string() + ": [parameters] or [together] must list at least one key");
   }
-  // Cartesian product, last key fastest.
+  if (parameters) {
+    for (const auto& [k, v] : *parameters) {
+      plan.keys.emplace_back(k.str());
+      std::vector<std::vector<std::string>> axis;
+      for (std::string& value : parameter_values("parameters", plan.keys.back(), v)) axis.push_back({std::move(value)});
+      axes.push_back(std::move(axis));
+    }
+  }
+  // [together]: keys varied in lockstep, e.g. the Bond number with the time step its stiffness needs.
+  if (together && !together->empty()) {
+    std::vector<std::vector<std::string>> axis;
+    std::string first_key;
+    for (const auto& [k, v] : *together) {
+      const std::string key(k.str());
+      if (parameters && parameters->contains(key)) {
+        throw ConfigError(path.string() + ": \"" + key + "\" is in both [parameters] and [together]");
+      }
+      const std::vector<std::string> values = parameter_values("together", key, v);
+      if (axis.empty()) {
+        axis.resize(values.size());
+        first_key = key;
+      } else if (values.size() != axis.size()) {
+        throw ConfigError(path.string() + ": together." + key + " has " + std::to_string(values.size()) +
+                          " values but together." + first_key + " has " + std::to_string(axis.size()) +
+                          "; keys in [together] need the same number");
+      }
+      for (std::size_t i = 0; i < values.size(); ++i) axis[i].push_back(values[i]);
+      plan.keys.push_back(key);
+    }
+    axes.push_back(std::move(axis));
+  }
+  // Cartesian product, last axis fastest.
   std::vector<std::size_t> index(axes.size(), 0);
   while (true) {
     std::vector<std::string> point;
-    for (std::size_t a = 0; a < axes.size(); ++a) point.push_back(axes[a][index[a]]);
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const auto& fragment = axes[a][index[a]];
+      point.insert(point.end(), fragment.begin(), fragment.end());
+    }
     plan.points.push_back(point);
     std::size_t a = axes.size();
     while (a > 0 && ++index[a - 1] == axes[a - 1].size()) index[--a] = 0;

@@ -9,6 +9,9 @@
 //   [parameters]                     # one or more keys; the sweep is their Cartesian product
 //   "forcing.amplitude" = [2, 5, 10] # a list; for forcing.amplitude a number means A_x = A_y = A_z
 //   "forcing.tau" = { from = 1e-3, to = 1e-2, count = 4, scale = "log" }   # or a range
+//   [together]                       # optional: keys varied in lockstep (lists of one length),
+//   "capsule.bond_number" = [0.5, 1] # one more axis of the product, e.g. a Bond number with the
+//   "time.dt" = [2.5e-4, 5e-4]       # time step its stiffness needs; [parameters] may then be empty
 // Each point is an ensemble in OUT/point_<i>/; OUT/sweep.csv indexes them (directory, then one
 // column per swept key with the value as given).
 #include <filesystem>

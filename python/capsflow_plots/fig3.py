@@ -5,6 +5,7 @@ point's completed realisations with its standard error (filled, joined) and the 
 quartiles as bars (open). The x axis is the swept key (forcing.amplitude -> A, capsule.bond_number ->
 Bo, capsule.aspect_ratio -> a1/a2, forcing.tau -> tau); a sweep over two keys (the paper's Fig. 3d:
 tau for A = 2, 5, 10) gives one curve per value of the other key, forcing.amplitude by default.
+Keys swept in lockstep with the x key ([together] in the sweep file) label no curve.
 """
 import pathlib
 
@@ -18,7 +19,9 @@ PANEL_LETTERS = {"forcing.amplitude": "a", "capsule.bond_number": "b",
 
 
 def choose_keys(keys, x_key=None):
-    """(x key, other keys): the given x key, the only key, or the key that is not the amplitude."""
+    """(x key, other keys): the given x key, the only key, else the last of the paper's Fig. 3
+    parameters other than the amplitude (so Fig. 3d's tau, or the Bond number that a time step
+    follows), else the amplitude, else the last key."""
     keys = list(keys)
     if x_key:
         if x_key not in keys:
@@ -26,9 +29,19 @@ def choose_keys(keys, x_key=None):
     elif len(keys) == 1:
         x_key = keys[0]
     else:
-        others = [k for k in keys if k != "forcing.amplitude"]
-        x_key = others[-1]
+        panels = [k for k in keys if k in PANEL_LETTERS and k != "forcing.amplitude"]
+        x_key = panels[-1] if panels else ("forcing.amplitude" if "forcing.amplitude" in keys else keys[-1])
     return x_key, [k for k in keys if k != x_key]
+
+
+def _follows(points, x_key, key):
+    """True when key has one value per value of x_key (a [together] partner such as the time step
+    that goes with each Bond number): it then labels no curve of its own."""
+    seen = {}
+    for p in points:
+        if seen.setdefault(p["parameters"][x_key], p["parameters"][key]) != p["parameters"][key]:
+            return False
+    return True
 
 
 def sweep_curves(sweep_dir, x_key=None, component="u_z", window=None):
@@ -36,7 +49,8 @@ def sweep_curves(sweep_dir, x_key=None, component="u_z", window=None):
     points = run_data.read_sweep(sweep_dir, window)
     if not points:
         raise ValueError(f"{sweep_dir}: sweep without points")
-    x_key, group_keys = choose_keys(points[0]["parameters"], x_key)
+    x_key, other_keys = choose_keys(points[0]["parameters"], x_key)
+    group_keys = [k for k in other_keys if not _follows(points, x_key, k)]
     groups = {}
     for p in points:
         stats = p["ensemble"]["statistics"].get(component)

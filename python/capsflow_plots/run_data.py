@@ -195,13 +195,18 @@ def _unquote(text):
 
 
 def parameter_value(text):
-    """A swept value as a number: '2.5' -> 2.5, '[10, 10, 10]' -> 10.0 (all components equal)."""
+    """A swept value as a number: '2.5' -> 2.5, '[10, 10, 10]' -> 10.0, '[10, 10, 0]' -> 10.0.
+
+    A vector is plotted by its nonzero components, which must be equal (an amplitude with some
+    components switched off, as the paper's A_z = 0 forcing, is still one amplitude A).
+    """
     text = _unquote(text)
     if text.startswith("["):
         parts = [float(p) for p in text.strip("[]").split(",") if p.strip()]
-        if not parts or any(p != parts[0] for p in parts):
-            raise ValueError(f"parameter '{text}' has unequal components; cannot plot it on one axis")
-        return parts[0]
+        nonzero = [p for p in parts if p != 0.0] or parts[:1]
+        if not nonzero or any(p != nonzero[0] for p in nonzero):
+            raise ValueError(f"parameter '{text}' has unequal nonzero components; cannot plot it on one axis")
+        return nonzero[0]
     return float(text)
 
 

@@ -64,8 +64,10 @@ def test_fit_line_recovers_slope_within_its_statistical_error():
 def test_parameter_values_and_windows():
     assert run_data.parameter_value('"[10, 10, 10]"') == 10.0
     assert run_data.parameter_value("0.00315") == 0.00315
+    assert run_data.parameter_value("[10, 10, 0]") == 10.0  # the paper's A_z = 0 forcing
+    assert run_data.parameter_value("[0, 0, 0]") == 0.0
     with pytest.raises(ValueError):
-        run_data.parameter_value("[10, 10, 0]")
+        run_data.parameter_value("[10, 5, 0]")
     assert run_data.parse_window("15:50") == (15.0, 50.0)
     with pytest.raises(ValueError):
         run_data.parse_window("50:15")
@@ -280,6 +282,19 @@ def test_fig3d_two_keys_one_curve_per_amplitude(tmp_path):
         a = curve["group"]["forcing.amplitude"]
         assert curve["mean"] == pytest.approx([-0.0147 * a * a * tau for tau in taus], abs=1e-12)
     assert_images(r["files"])
+
+
+def test_fig3b_keys_swept_together_label_no_curve(tmp_path):
+    # [together]: each Bond number with its own time step and initial state; one curve over Bo.
+    points = [([str(bo), str(5e-4 * bo), f"settled-bo{bo}.h5"], -2e-4 * bo) for bo in (0.5, 1.0, 2.0)]
+    sweep = synthetic.sweep(tmp_path / "sweep_bo", ["capsule.bond_number", "time.dt", "run.initial_state"],
+                            points, realizations=2, t_end=1.0, samples=11, fit_window=(0.0, 1.0))
+    panel = fig3.plot_fig3(sweep, tmp_path / "fig3b")["panels"][0]
+    assert panel["x_key"] == "capsule.bond_number" and panel["group_keys"] == []
+    assert len(panel["curves"]) == 1
+    assert panel["curves"][0]["mean"] == pytest.approx([-1e-4, -2e-4, -4e-4], abs=1e-12)
+    # A key that takes two values at one x does label curves (the amplitude of Fig. 3d).
+    assert fig3.choose_keys(["forcing.amplitude", "forcing.tau"]) == ("forcing.tau", ["forcing.amplitude"])
 
 
 def test_fig3_reads_sweep_analysis_json(tmp_path):

@@ -32,6 +32,40 @@ TEST_F(SweepPlanTest, CartesianProductWithScalarAmplitudesAndRanges) {
   EXPECT_EQ(plan.realizations, 3);
 }
 
+TEST_F(SweepPlanTest, TogetherKeysVaryInLockstepAsOneAxisOfTheProduct) {
+  std::ofstream(dir_ / "s.toml") << "[parameters]\n\"forcing.amplitude\" = [[2, 2, 0], [5, 5, 0]]\n"
+                                    "[together]\n\"capsule.bond_number\" = [0.5, 1.0, 2.0]\n"
+                                    "\"time.dt\" = [2.5e-4, 5e-4, 1e-3]\n";
+  const SweepPlan plan = load_sweep_plan(dir_ / "s.toml");
+  EXPECT_EQ(plan.keys, (std::vector<std::string>{"forcing.amplitude", "capsule.bond_number", "time.dt"}));
+  ASSERT_EQ(plan.points.size(), 6u);
+  // The together axis is the last, fastest one; its keys keep their pairing.
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    ASSERT_EQ(plan.points[p].size(), 3u);
+    EXPECT_DOUBLE_EQ(std::stod(plan.points[p][2]), 5e-4 * std::stod(plan.points[p][1])) << "point " << p;
+  }
+  EXPECT_EQ(plan.points[0][0], "[ 2, 2, 0 ]");
+  EXPECT_EQ(plan.points[3][0], "[ 5, 5, 0 ]");
+  EXPECT_DOUBLE_EQ(std::stod(plan.points[4][1]), 1.0);
+
+  std::ofstream(dir_ / "only.toml") << "[together]\n\"capsule.bond_number\" = [0.5, 1.0]\n\"time.dt\" = [2.5e-4, 5e-4]\n";
+  EXPECT_EQ(load_sweep_plan(dir_ / "only.toml").points.size(), 2u);
+}
+
+TEST_F(SweepPlanTest, TogetherKeysOfDifferentLengthsOrAlsoInParametersAreRejected) {
+  std::ofstream(dir_ / "a.toml") << "[together]\n\"capsule.bond_number\" = [0.5, 1.0]\n\"time.dt\" = [2.5e-4]\n";
+  try {
+    load_sweep_plan(dir_ / "a.toml");
+    ADD_FAILURE() << "lists of different lengths accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("together.time.dt has 1 values"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir_ / "b.toml") << "[parameters]\n\"time.dt\" = [1e-4]\n[together]\n\"time.dt\" = [2.5e-4]\n";
+  EXPECT_THROW(load_sweep_plan(dir_ / "b.toml"), ConfigError);
+  std::ofstream(dir_ / "c.toml") << "realizations = 2\n";
+  EXPECT_THROW(load_sweep_plan(dir_ / "c.toml"), ConfigError);
+}
+
 TEST_F(SweepPlanTest, RejectsUnknownKeysAndInvalidPoints) {
   std::ofstream(dir_ / "a.toml") << "realisations = 3\n[parameters]\n\"forcing.tau\" = [1e-2]\n";
   EXPECT_THROW(load_sweep_plan(dir_ / "a.toml"), ConfigError);
