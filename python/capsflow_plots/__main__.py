@@ -90,8 +90,8 @@ def build_parser():
     p = add("fig3", "Fig. 3a-d: migration velocity versus the swept parameter, one panel per sweep",
             "fig3")
     p.add_argument("dirs", nargs="+", help="sweep folders")
-    p.add_argument("--x", dest="x_key", help="swept key on the x axis (default: the one that is not "
-                   "forcing.amplitude)")
+    p.add_argument("--x", dest="x_key", help="swept key on the x axis (default: the only key, else "
+                   "the last Fig. 3 parameter other than forcing.amplitude)")
     p.add_argument("--component", default="u_z", choices=run_data.COMPONENTS)
     p.add_argument("--window", help=window_help)
     p.add_argument("--logx", action=argparse.BooleanOptionalAction, default=None,
