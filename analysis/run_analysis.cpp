@@ -9,6 +9,7 @@
 
 #include "analysis/migration_velocity.hpp"
 #include "base/atomic_file.hpp"
+#include "io/csv.hpp"
 #include "io/json_writer.hpp"
 #include "io/trajectory_writer.hpp"
 
@@ -27,28 +28,6 @@ std::string read_status(const fs::path& run_dir) {
   std::smatch m;
   const std::string s = text.str();
   return std::regex_search(s, m, status) ? m[1].str() : "unknown";
-}
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.push_back(cell);
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  out.push_back(cell);
-  return out;
-}
-
-std::string csv_quote(const std::string& s) {
-  return s.find(',') == std::string::npos ? s : "\"" + s + "\"";
 }
 
 void write_stats_json(JsonWriter& json, const std::optional<BoxPlotStats>& s) {
@@ -154,12 +133,12 @@ std::vector<SweepPoint> analyze_sweep(const fs::path& dir, double start, double 
   std::ifstream in(dir / "sweep.csv");
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error((dir / "sweep.csv").string() + " is empty");
-  const auto header = split_csv(line);
+  const auto header = split_csv_line(line);
   if (header.empty() || header[0] != "directory") throw std::runtime_error((dir / "sweep.csv").string() + ": first column must be \"directory\"");
   std::vector<SweepPoint> points;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    const auto cells = split_csv(line);
+    const auto cells = split_csv_line(line);
     if (cells.size() != header.size()) throw std::runtime_error((dir / "sweep.csv").string() + ": row with the wrong number of cells");
     SweepPoint p;
     p.directory = cells[0];
@@ -217,7 +196,7 @@ std::string write_sweep_analysis(const fs::path& dir, const std::vector<SweepPoi
     out << '\n';
     for (const auto& p : points) {
       out << p.directory;
-      for (const auto& [k, v] : p.parameters) out << ',' << csv_quote(v);
+      for (const auto& [k, v] : p.parameters) out << ',' << csv_cell(v);
       for (int d = 0; d < 3; ++d) out << ',' << stats_csv(p.ensemble.statistics[d]);
       out << '\n';
     }

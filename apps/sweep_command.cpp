@@ -2,6 +2,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
@@ -21,11 +23,15 @@ void register_sweep_command(CLI::App& app) {
   cmd->callback([args] {
     const SweepPlan plan = load_sweep_plan(args->plan);
     const MpiContext& mpi = MpiContext::instance();
-    run_sweep(plan, mpi.rank(), mpi.size(), !args->quiet);
+    const int failed = run_sweep(plan, mpi.rank(), mpi.size(), !args->quiet);
     mpi.barrier();
     if (mpi.rank() == 0)
       std::printf("sweep %s: %zu points; analyse with `capsflow analyze %s`\n", plan.out_dir.c_str(),
                   plan.points.size(), plan.out_dir.c_str());
+    if (failed > 0) {
+      throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + plan.out_dir.string() +
+                               "/point_*/ensemble.json");
+    }
   });
 }
 

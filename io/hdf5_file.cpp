@@ -42,6 +42,10 @@ Hdf5File::~Hdf5File() {
 }
 
 void Hdf5File::fail(const std::string& what) const {
+  // The failed call left its record on this thread's error stack. A worker thread that ends with a
+  // non-empty stack keeps its error IDs alive, and HDF5's shutdown then reports "infinite loop
+  // closing library" (seen after an ensemble's realisations failed to open their initial state).
+  H5Eclear2(H5E_DEFAULT);
   throw std::runtime_error(path_.string() + ": " + what);
 }
 

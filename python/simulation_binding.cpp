@@ -173,11 +173,16 @@ void bind_simulation(py::module_& m) {
       [](const std::filesystem::path& path, bool progress) {
         const SweepPlan plan = load_sweep_plan(path);
         py::gil_scoped_release release;
-        run_sweep(plan, 0, 1, progress);
+        const int failed = run_sweep(plan, 0, 1, progress);
+        if (failed > 0) {
+          throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + plan.out_dir.string() +
+                                   "/point_*/ensemble.json");
+        }
         return plan.out_dir;
       },
       py::arg("path"), py::arg("progress") = false,
-      "Runs the sweep file (as `capsflow sweep FILE`, run/sweep.hpp) and returns its output folder.");
+      "Runs the sweep file (as `capsflow sweep FILE`, run/sweep.hpp) and returns its output folder;\n"
+      "RuntimeError when a realisation failed or diverged (the others still ran).");
 
   py::class_<Simulation>(m, "Simulation", R"doc(
 An in-memory simulation with full access to the state: the same model, forcing and integrator as

@@ -7,6 +7,7 @@
 
 #include "base/atomic_file.hpp"
 #include "io/config_error.hpp"
+#include "io/csv.hpp"
 #include "io/simulation_config.hpp"
 #include "run/ensemble.hpp"
 
@@ -158,7 +159,8 @@ SweepPlan load_sweep_plan(const fs::path& path) {
   return plan;
 }
 
-void run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
+int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
+  int failed = 0;
   fs::create_directories(plan.out_dir);
   std::string index = "directory";
   for (const auto& k : plan.keys) index += "," + k;
@@ -167,7 +169,7 @@ void run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
     char name[32];
     std::snprintf(name, sizeof name, "point_%03zu", p);
     index += name;
-    for (const auto& v : plan.points[p]) index += ",\"" + v + "\"";
+    for (const auto& v : plan.points[p]) index += "," + csv_quoted_cell(v);
     index += '\n';
   }
   if (rank == 0) write_file_atomically(plan.out_dir / "sweep.csv", [&](std::ostream& out) { out << index; });
@@ -188,7 +190,14 @@ void run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
     if (progress && rank == 0) std::fprintf(stderr, "sweep point %zu of %zu (%s)\n", p + 1, plan.points.size(), name);
     const auto outcomes = run_ensemble(config, options);
     if (ranks == 1) write_ensemble_status(options.out_dir, config, outcomes);
+    for (const auto& o : outcomes) {
+      if (o.status != "diverged" && o.status != "failed") continue;
+      ++failed;
+      std::fprintf(stderr, "%s realization %llu: %s: %s\n", name, static_cast<unsigned long long>(o.realization),
+                   o.status.c_str(), o.message.c_str());
+    }
   }
+  return failed;
 }
 
 }  // namespace capsflow

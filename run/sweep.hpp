@@ -33,6 +33,7 @@ struct SweepPlan {
 SweepPlan load_sweep_plan(const std::filesystem::path& path);  // ConfigError naming bad keys
 
 // Runs every point (skipping finished realisations); rank/ranks split realisations as ensembles do.
-void run_sweep(const SweepPlan& plan, int rank = 0, int ranks = 1, bool progress = true);
+// A failed or diverged realisation does not stop the others; returns how many this rank had.
+int run_sweep(const SweepPlan& plan, int rank = 0, int ranks = 1, bool progress = true);
 
 }  // namespace capsflow

@@ -4,6 +4,9 @@ set_tests_properties(run.ResumeAfterKillIsBitwiseIdentical PROPERTIES LABELS int
 add_test(NAME run.EnsembleIsJobIndependentAndResumable
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_test.sh $<TARGET_FILE:capsflow>)
 set_tests_properties(run.EnsembleIsJobIndependentAndResumable PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME run.SweepReportsFailedPointsAndKeepsQuotedValues
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.sh $<TARGET_FILE:capsflow>)
+set_tests_properties(run.SweepReportsFailedPointsAndKeepsQuotedValues PROPERTIES LABELS integration TIMEOUT 300)
 capsflow_add_test(run_unit_tests LABEL unit
   SOURCES sweep_and_analysis_test.cpp ensemble_rank_share_test.cpp initial_state_test.cpp
   LIBS capsflow_run)
