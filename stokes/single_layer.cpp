@@ -103,10 +103,17 @@ struct SingleLayerOperator::Workspace {
   std::vector<double> px, py, pz, pfx, pfy, pfz;
   std::vector<float> mixed_scratch;  // float sources of the mixed-precision far field
   std::vector<PointBuffer> close_points;  // per OpenMP thread: the adaptive points of one target
+  // per OpenMP thread: the close elements' 7-point runs [7 e, 7 e + 7) of one target, merged where
+  // consecutive, whose part of the blended sum the accurate integrals replace
+  struct alignas(64) RunList {  // one cache line per thread's list: no false sharing
+    std::vector<PointRange> runs;
+  };
+  std::vector<RunList> removed_runs;
   // Radon's 7 points of every element (index 7 e + q): positions, weights w_q A_e and, for
-  // apply calls, the weighted density w_q A_e f(y_q). Used for the near elements that need no
-  // subdivision, which are most of them.
-  std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz;
+  // apply calls, the weighted density w_q A_e f(y_q) and its negative (the removed parts are
+  // summed from it in place). Used for the near elements that need no subdivision, which are most
+  // of them. qx, qy, qz and the negated density carry one vector of padding (blended_point_sum).
+  std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz, nqfx, nqfy, nqfz;
   // The nodes and density the apply-call state above was prepared for: the capsule applies the
   // membrane's operator twice per evaluation with the same sources (to its own nodes, then to the
   // sphere's), and the second call reuses the first's preparation.
@@ -119,7 +126,7 @@ struct SingleLayerOperator::Workspace {
   PointStokesletSources sources() const {
     if (sphere)
       return {qx.data(), qy.data(), qz.data(), qfx.data(), qfy.data(), qfz.data(),
-              static_cast<std::ptrdiff_t>(qx.size()), coincident_radius2};
+              static_cast<std::ptrdiff_t>(qw.size()), coincident_radius2};
     return {sx.data(), sy.data(), sz.data(), wx.data(), wy.data(), wz.data(),
             static_cast<std::ptrdiff_t>(sx.size())};
   }
@@ -205,7 +212,9 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   // the 27 cells around x; every node inside it likewise.
   if (!density) w.grid.build(w.centroids, w.far_blend_radius + w.h_max);
   w.node_grid.build(nodes, w.far_blend_radius);
-  for (auto* v : {&w.qx, &w.qy, &w.qz, &w.qw, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m);
+  constexpr int kPad = PointBuffer::kPad;
+  for (auto* v : {&w.qw, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m);
+  for (auto* v : {&w.qx, &w.qy, &w.qz, &w.nqfx, &w.nqfy, &w.nqfz}) v->resize(7 * m + kPad, 0.0);  // pad stays 0
   const SphereSurface* sphere = w.curved();
   if (sphere) w.corner_weight.setZero();
 #pragma omp parallel for schedule(static)
@@ -234,6 +243,9 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
       w.qfx[i] = w.qw[i] * f.x();
       w.qfy[i] = w.qw[i] * f.y();
       w.qfz[i] = w.qw[i] * f.z();
+      w.nqfx[i] = -w.qfx[i];
+      w.nqfy[i] = -w.qfy[i];
+      w.nqfz[i] = -w.qfz[i];
     }
   }
   for (Eigen::Index e = 0; e < m; ++e)
@@ -274,7 +286,6 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
   w.near_points.rightCols(n) = nodes;
   w.point_grid.build(w.near_points, w.far_blend_radius / kPointCellsPerRadius);
-  constexpr int kPad = 8;  // one vector of the widest target
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
 #pragma omp parallel for schedule(static)
@@ -384,11 +395,15 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   if (w.close_points.size() < static_cast<std::size_t>(omp_get_max_threads())) {
     w.close_points.resize(omp_get_max_threads());
     for (PointBuffer& b : w.close_points) b.reserve(4096);
+    w.removed_runs.resize(omp_get_max_threads());
+    for (auto& list : w.removed_runs) list.runs.reserve(256);
   }
   const double ratio2 = options_.quadrature.subdivision_ratio * options_.quadrature.subdivision_ratio;
   const double close2 = std::max(1.0, ratio2);
   const BlendedPoints points{w.px.data(), w.py.data(), w.pz.data(),
                              w.pfx.data(), w.pfy.data(), w.pfz.data()};
+  const BlendedPoints removed_points{w.qx.data(), w.qy.data(), w.qz.data(),
+                                     w.nqfx.data(), w.nqfy.data(), w.nqfz.data()};
 #pragma omp parallel for schedule(dynamic, 16)
   for (Eigen::Index t = 0; t < t_count; ++t) {
     const Vec3 x = targets.col(t);
@@ -420,10 +435,12 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       acc += Vec3(local[0], local[1], local[2]);
     }
     // Elements containing the target (polar) or close to it (adaptive): their 7-point part is
-    // replaced by the accurate integral. The adaptive pieces' points and the removed 7-point
-    // parts (negated weights) are summed in one vectorised pass.
+    // replaced by the accurate integral. The adaptive pieces' points are summed in one vectorised
+    // pass, the removed 7-point parts in another, in place from the negated density.
     PointBuffer& close = w.close_points[omp_get_thread_num()];
     close.clear();
+    std::vector<PointRange>& removed = w.removed_runs[omp_get_thread_num()].runs;
+    removed.clear();
     const auto close_element = [&](int e, double d2) {
       const double reach = rho + w.longest_edge[e];
       if (d2 >= reach * reach) return;
@@ -441,11 +458,10 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
                          : stokeslet_element_apply_deferred(x, a, b, c, fa, fb, fc,
                                                             options_.quadrature, rho, close,
                                                             w.curved());
-      const BlendedSlots removed = close.append(7);
-      for (int q = 0; q < 7; ++q) {
-        const Eigen::Index i = 7 * e + q;
-        removed.x[q] = w.qx[i], removed.y[q] = w.qy[i], removed.z[q] = w.qz[i];
-        removed.fx[q] = -w.qfx[i], removed.fy[q] = -w.qfy[i], removed.fz[q] = -w.qfz[i];
+      if (!removed.empty() && removed.back().end == 7 * e) {
+        removed.back().end += 7;
+      } else {
+        removed.push_back({7 * e, 7 * e + 7});
       }
     };
     w.close_grid.for_each_run(x, 2, [&](int begin, int end) {
@@ -457,6 +473,12 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
         if (d2 < close2 * w.cdiam2[k]) close_element(w.close_grid.items()[k], d2);
       }
     });
+    if (!removed.empty()) {
+      const std::array<double, 3> part = blended_point_sum(removed_points, removed.data(),
+                                                           static_cast<int>(removed.size()), x.x(),
+                                                           x.y(), x.z(), inv_rho2);
+      acc += Vec3(part[0], part[1], part[2]);
+    }
     if (close.size() > 0) {
       const PointRange all{0, close.size()};
       const std::array<double, 3> extra =
