@@ -1,14 +1,15 @@
 #!/usr/bin/python3
-"""Migration-velocity table (A, tau, u_z per realisation) from ensemble folders, relative to an
-unforced run: the input of `capsflow theory --fit` (paper Fig. 4, docs/theory.md §7).
+"""Migration-velocity table (A, tau, u_z per realisation) from ensemble or sweep folders: the input
+of `capsflow theory --fit` (paper Fig. 4, docs/theory.md §7).
 
-Every realisation's u_z is the least-squares slope of z_c over the window minus the slope of the
-unforced run (--baseline: same mesh, dt and settings, forcing.type = "none") over the same window,
-which removes the settling transient common to both (docs/validation.md). A is the largest
+Every realisation's u_z is the least-squares slope of z_c over the window, minus the slope of the
+unforced run over the same window when one is given (--baseline: same mesh, dt and settings,
+forcing.type = "none"), which removes a settling transient or drift common to both
+(docs/validation.md). Runs from a settled state with the uniform-pressure removal need none. A is the largest
 per-direction amplitude of forcing.amplitude (A_z = 0 runs: A = A_x = A_y), tau is forcing.tau,
 both read from each realisation's resolved config.toml. Only completed realisations are used.
 
-Usage: scripts/migration_table.py ENSEMBLE_DIR... --baseline NULL_RUN [--window 15:50] --out TABLE.csv
+Usage: scripts/migration_table.py ENSEMBLE_OR_SWEEP_DIR... [--baseline NULL_RUN] [--window 15:50] --out TABLE.csv
 """
 import argparse
 import csv
@@ -35,17 +36,22 @@ def z_velocity(run, window):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("ensembles", nargs="+")
-    p.add_argument("--baseline", required=True)
+    p.add_argument("--baseline", help="unforced run whose slope is subtracted (default: none)")
     p.add_argument("--window", default="15:50")
     p.add_argument("--out", required=True)
     args = p.parse_args()
     window = run_data.parse_window(args.window)
-    if not completed(args.baseline):
-        sys.exit(f"error: baseline {args.baseline} is not a completed run")
-    u_base = z_velocity(args.baseline, window)
+    u_base = 0.0
+    if args.baseline:
+        if not completed(args.baseline):
+            sys.exit(f"error: baseline {args.baseline} is not a completed run")
+        u_base = z_velocity(args.baseline, window)
     rows = []
-    for ensemble in args.ensembles:
-        for run in run_data.realization_dirs(ensemble):
+    for folder in args.ensembles:
+        folder = pathlib.Path(folder)
+        ensembles = (sorted(p for p in folder.glob("point_*") if p.is_dir()) if (folder / "sweep.csv").is_file()
+                     else [folder])
+        for run in (r for e in ensembles for r in run_data.realization_dirs(e)):
             if not completed(run):
                 continue
             forcing = run_data.read_config(run)["forcing"]
@@ -60,7 +66,8 @@ def main():
         for a, tau, u, run in rows:
             w.writerow([f"{a:.10g}", f"{tau:.10g}", f"{u:.10g}", run])
     os.replace(tmp, args.out)
-    print(f"{len(rows)} realisations, baseline u_z = {u_base:.6g} over {list(window)} -> {args.out}")
+    baseline = f"baseline u_z = {u_base:.6g}" if args.baseline else "no baseline"
+    print(f"{len(rows)} realisations, {baseline} over {list(window)} -> {args.out}")
 
 
 if __name__ == "__main__":

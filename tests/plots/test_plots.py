@@ -3,6 +3,7 @@
 Every test checks the numbers the module says it plotted (slopes, box statistics, sweep means)
 against values fixed by construction, and that the PNG and SVG files are valid images.
 """
+import csv
 import json
 import math
 import os
@@ -348,3 +349,25 @@ def test_cli_other_figures_and_errors(tmp_path, capsys):
         cli.main(["fig1c", str(tmp_path / "a"), "--out", str(tmp_path / "bad")])
     assert exit_info.value.code == 1
     assert "no completed realisation" in capsys.readouterr().err
+
+
+# --- scripts/migration_table.py (the input of `capsflow theory --fit`) -------------------------
+
+
+def test_migration_table_reads_sweeps_with_and_without_a_baseline(tmp_path):
+    script = pathlib.Path(__file__).resolve().parents[2] / "scripts" / "migration_table.py"
+    points = [(["[5, 5, 0]"], -1e-4), (["[10, 10, 0]"], -4e-4)]
+    sweep = synthetic.sweep(tmp_path / "sweep", ["forcing.amplitude"], points, realizations=2,
+                            spread=2e-5, t_end=1.0, samples=11, fit_window=(0.0, 1.0),
+                            forcing={"type": "random", "amplitude": [5.0, 5.0, 0.0], "tau": 0.01})
+    null = synthetic.linear_run(tmp_path / "null", (0.0, 0.0, 3e-5), t_end=1.0, samples=11)
+    for baseline, shift in (([], 0.0), (["--baseline", str(null)], 3e-5)):
+        out = tmp_path / "table.csv"
+        subprocess.run([sys.executable, str(script), str(sweep), *baseline, "--window", "0:1",
+                        "--out", str(out)], check=True, capture_output=True)
+        rows = list(csv.DictReader(open(out)))
+        assert len(rows) == 4
+        got = sorted(float(r["u_z"]) for r in rows)
+        assert got == pytest.approx(sorted(u + o - shift for _, u in points for o in (-1e-5, 1e-5)),
+                                    abs=1e-12)
+        assert {float(r["tau"]) for r in rows} == {0.01}
