@@ -2,8 +2,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <stdexcept>
-#include <string>
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
@@ -28,10 +26,7 @@ void register_sweep_command(CLI::App& app) {
     if (mpi.rank() == 0)
       std::printf("sweep %s: %zu points; analyse with `capsflow analyze %s`\n", plan.out_dir.c_str(),
                   plan.points.size(), plan.out_dir.c_str());
-    if (failed > 0) {
-      throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + plan.out_dir.string() +
-                               "/point_*/ensemble.json");
-    }
+    throw_if_sweep_failed(plan, failed);
   });
 }
 

@@ -174,10 +174,7 @@ void bind_simulation(py::module_& m) {
         const SweepPlan plan = load_sweep_plan(path);
         py::gil_scoped_release release;
         const int failed = run_sweep(plan, 0, 1, progress);
-        if (failed > 0) {
-          throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + plan.out_dir.string() +
-                                   "/point_*/ensemble.json");
-        }
+        throw_if_sweep_failed(plan, failed);
         return plan.out_dir;
       },
       py::arg("path"), py::arg("progress") = false,

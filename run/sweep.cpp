@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <toml++/toml.h>
 
 #include "base/atomic_file.hpp"
@@ -198,6 +199,13 @@ int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
     }
   }
   return failed;
+}
+
+void throw_if_sweep_failed(const SweepPlan& plan, int failed) {
+  if (failed > 0) {
+    throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + plan.out_dir.string() +
+                             "/point_*/ensemble.json");
+  }
 }
 
 }  // namespace capsflow

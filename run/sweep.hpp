@@ -36,4 +36,8 @@ SweepPlan load_sweep_plan(const std::filesystem::path& path);  // ConfigError na
 // A failed or diverged realisation does not stop the others; returns how many this rank had.
 int run_sweep(const SweepPlan& plan, int rank = 0, int ranks = 1, bool progress = true);
 
+// Throws std::runtime_error naming the count and where to look when failed > 0 (run_sweep's
+// result; callers under MPI throw only after every rank has finished).
+void throw_if_sweep_failed(const SweepPlan& plan, int failed);
+
 }  // namespace capsflow

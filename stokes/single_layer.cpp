@@ -110,10 +110,10 @@ struct SingleLayerOperator::Workspace {
   };
   std::vector<RunList> removed_runs;
   // Radon's 7 points of every element (index 7 e + q): positions, weights w_q A_e and, for
-  // apply calls, the weighted density w_q A_e f(y_q) and its negative (the removed parts are
+  // apply calls, the weighted density w_q A_e f(y_q) (the close elements' removed parts are
   // summed from it in place). Used for the near elements that need no subdivision, which are most
-  // of them. qx, qy, qz and the negated density carry one vector of padding (blended_point_sum).
-  std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz, nqfx, nqfy, nqfz;
+  // of them. All but qw carry one vector of padding (blended_point_sum reads past a range's end).
+  std::vector<double> qx, qy, qz, qw, qfx, qfy, qfz;
   // The nodes and density the apply-call state above was prepared for: the capsule applies the
   // membrane's operator twice per evaluation with the same sources (to its own nodes, then to the
   // sphere's), and the second call reuses the first's preparation.
@@ -213,8 +213,8 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   if (!density) w.grid.build(w.centroids, w.far_blend_radius + w.h_max);
   w.node_grid.build(nodes, w.far_blend_radius);
   constexpr int kPad = PointBuffer::kPad;
-  for (auto* v : {&w.qw, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m);
-  for (auto* v : {&w.qx, &w.qy, &w.qz, &w.nqfx, &w.nqfy, &w.nqfz}) v->resize(7 * m + kPad, 0.0);  // pad stays 0
+  w.qw.resize(7 * m);
+  for (auto* v : {&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz}) v->resize(7 * m + kPad, 0.0);  // pad stays 0
   const SphereSurface* sphere = w.curved();
   if (sphere) w.corner_weight.setZero();
 #pragma omp parallel for schedule(static)
@@ -243,9 +243,6 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
       w.qfx[i] = w.qw[i] * f.x();
       w.qfy[i] = w.qw[i] * f.y();
       w.qfz[i] = w.qw[i] * f.z();
-      w.nqfx[i] = -w.qfx[i];
-      w.nqfy[i] = -w.qfy[i];
-      w.nqfz[i] = -w.qfz[i];
     }
   }
   for (Eigen::Index e = 0; e < m; ++e)
@@ -402,8 +399,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   const double close2 = std::max(1.0, ratio2);
   const BlendedPoints points{w.px.data(), w.py.data(), w.pz.data(),
                              w.pfx.data(), w.pfy.data(), w.pfz.data()};
-  const BlendedPoints removed_points{w.qx.data(), w.qy.data(), w.qz.data(),
-                                     w.nqfx.data(), w.nqfy.data(), w.nqfz.data()};
+  const BlendedPoints seven_points{w.qx.data(), w.qy.data(), w.qz.data(),
+                                   w.qfx.data(), w.qfy.data(), w.qfz.data()};
 #pragma omp parallel for schedule(dynamic, 16)
   for (Eigen::Index t = 0; t < t_count; ++t) {
     const Vec3 x = targets.col(t);
@@ -436,7 +433,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     }
     // Elements containing the target (polar) or close to it (adaptive): their 7-point part is
     // replaced by the accurate integral. The adaptive pieces' points are summed in one vectorised
-    // pass, the removed 7-point parts in another, in place from the negated density.
+    // pass; the removed 7-point parts are summed in place in another and subtracted.
     PointBuffer& close = w.close_points[omp_get_thread_num()];
     close.clear();
     std::vector<PointRange>& removed = w.removed_runs[omp_get_thread_num()].runs;
@@ -474,10 +471,10 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       }
     });
     if (!removed.empty()) {
-      const std::array<double, 3> part = blended_point_sum(removed_points, removed.data(),
+      const std::array<double, 3> part = blended_point_sum(seven_points, removed.data(),
                                                            static_cast<int>(removed.size()), x.x(),
                                                            x.y(), x.z(), inv_rho2);
-      acc += Vec3(part[0], part[1], part[2]);
+      acc -= Vec3(part[0], part[1], part[2]);
     }
     if (close.size() > 0) {
       const PointRange all{0, close.size()};
