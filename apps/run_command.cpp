@@ -21,6 +21,7 @@ void register_run_command(CLI::App& app) {
     bool resume = false;
     bool overwrite = false;
     bool quiet = false;
+    bool dry_run = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* cmd = app.add_subcommand("run", "Run one capsule simulation (without CONFIG: the built-in small demo)");
@@ -30,10 +31,16 @@ void register_run_command(CLI::App& app) {
   cmd->add_flag("--resume", args->resume, "Continue a killed run from its checkpoint");
   cmd->add_flag("--overwrite", args->overwrite, "Replace existing results in the run folder");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
+  cmd->add_flag("--dry-run", args->dry_run,
+                "Check the configuration and print it resolved (every key, as config.toml records it); run nothing");
   cmd->callback([args] {
     const SimulationConfig config = args->config.empty()
                                         ? parse_simulation_config(kDefaultConfigToml, args->overrides, "built-in default")
                                         : load_simulation_config(args->config, args->overrides);
+    if (args->dry_run) {
+      std::printf("%s", to_toml(config).c_str());
+      return;
+    }
     RunOptions options;
     options.out_dir = args->out;
     options.resume = args->resume;

@@ -1,25 +1,57 @@
 // `capsflow sweep SWEEP.toml`: a parameter sweep times N realisations (run/sweep.hpp).
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
 #include "run/sweep.hpp"
 
 namespace capsflow::apps {
+namespace {
+
+// What a sweep would run: one line per point with its values, step count and initial state, so a
+// week-long sweep's typos and missing settled states show before it starts.
+void print_sweep_plan(const SweepPlan& plan) {
+  long long steps = 0;
+  for (std::size_t p = 0; p < plan.points.size(); ++p) {
+    const SimulationConfig config = sweep_point_config(plan, p);
+    const long long point_steps = std::llround(config.time.t_end / config.time.dt);
+    steps += point_steps * plan.realizations;
+    std::printf("%s", sweep_point_name(p).c_str());
+    for (std::size_t a = 0; a < plan.keys.size(); ++a)
+      std::printf("  %s=%s", plan.keys[a].c_str(), plan.points[p][a].c_str());
+    std::printf("  (%lld steps", point_steps);
+    if (!config.run.initial_state.empty() && !std::filesystem::exists(config.run.initial_state))
+      std::printf("; initial state %s not found yet", config.run.initial_state.c_str());
+    std::printf(")\n");
+  }
+  std::printf("sweep %s: %zu points x %d realisations, %lld RK steps in all; nothing was run\n",
+              plan.out_dir.c_str(), plan.points.size(), plan.realizations, steps);
+}
+
+}  // namespace
 
 void register_sweep_command(CLI::App& app) {
   struct Arguments {
     std::string plan;
     bool quiet = false;
+    bool dry_run = false;
   };
   auto args = std::make_shared<Arguments>();
   CLI::App* cmd = app.add_subcommand("sweep", "Run a parameter sweep of ensembles (resumable)");
   cmd->add_option("sweep", args->plan, "Sweep TOML file")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
+  cmd->add_flag("--dry-run", args->dry_run,
+                "Check every point's configuration and list the points; run nothing, write nothing");
   cmd->callback([args] {
-    const SweepPlan plan = load_sweep_plan(args->plan);
+    const SweepPlan plan = load_sweep_plan(args->plan);  // validates every point's configuration
+    if (args->dry_run) {
+      print_sweep_plan(plan);
+      return;
+    }
     const MpiContext& mpi = MpiContext::instance();
     const int failed = run_sweep(plan, mpi.rank(), mpi.size(), !args->quiet);
     mpi.barrier();

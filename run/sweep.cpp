@@ -148,16 +148,21 @@ SweepPlan load_sweep_plan(const fs::path& path) {
     if (a == 0) break;
   }
   // Validate every point's configuration before anything runs.
-  for (const auto& point : plan.points) {
-    std::vector<std::string> overrides = plan.overrides;
-    for (std::size_t a = 0; a < plan.keys.size(); ++a) overrides.push_back(plan.keys[a] + "=" + point[a]);
-    if (plan.base_config.empty()) {
-      parse_simulation_config("", overrides);
-    } else {
-      load_simulation_config(plan.base_config, overrides);
-    }
-  }
+  for (std::size_t p = 0; p < plan.points.size(); ++p) sweep_point_config(plan, p);
   return plan;
+}
+
+SimulationConfig sweep_point_config(const SweepPlan& plan, std::size_t point) {
+  std::vector<std::string> overrides = plan.overrides;
+  for (std::size_t a = 0; a < plan.keys.size(); ++a) overrides.push_back(plan.keys[a] + "=" + plan.points[point][a]);
+  return plan.base_config.empty() ? parse_simulation_config("", overrides)
+                                  : load_simulation_config(plan.base_config, overrides);
+}
+
+std::string sweep_point_name(std::size_t point) {
+  char name[32];
+  std::snprintf(name, sizeof name, "point_%03zu", point);
+  return name;
 }
 
 int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
@@ -167,20 +172,14 @@ int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
   for (const auto& k : plan.keys) index += "," + k;
   index += '\n';
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
-    char name[32];
-    std::snprintf(name, sizeof name, "point_%03zu", p);
-    index += name;
+    index += sweep_point_name(p);
     for (const auto& v : plan.points[p]) index += "," + csv_quoted_cell(v);
     index += '\n';
   }
   if (rank == 0) write_file_atomically(plan.out_dir / "sweep.csv", [&](std::ostream& out) { out << index; });
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
-    std::vector<std::string> overrides = plan.overrides;
-    for (std::size_t a = 0; a < plan.keys.size(); ++a) overrides.push_back(plan.keys[a] + "=" + plan.points[p][a]);
-    const SimulationConfig config = plan.base_config.empty() ? parse_simulation_config("", overrides)
-                                                             : load_simulation_config(plan.base_config, overrides);
-    char name[32];
-    std::snprintf(name, sizeof name, "point_%03zu", p);
+    const SimulationConfig config = sweep_point_config(plan, p);
+    const std::string name = sweep_point_name(p);
     EnsembleOptions options;
     options.out_dir = plan.out_dir / name;
     options.realizations = plan.realizations;
@@ -188,13 +187,13 @@ int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
     options.rank = rank;
     options.ranks = ranks;
     options.progress = progress;
-    if (progress && rank == 0) std::fprintf(stderr, "sweep point %zu of %zu (%s)\n", p + 1, plan.points.size(), name);
+    if (progress && rank == 0) std::fprintf(stderr, "sweep point %zu of %zu (%s)\n", p + 1, plan.points.size(), name.c_str());
     const auto outcomes = run_ensemble(config, options);
     if (ranks == 1) write_ensemble_status(options.out_dir, config, outcomes);
     for (const auto& o : outcomes) {
       if (o.status != "diverged" && o.status != "failed") continue;
       ++failed;
-      std::fprintf(stderr, "%s realization %llu: %s: %s\n", name, static_cast<unsigned long long>(o.realization),
+      std::fprintf(stderr, "%s realization %llu: %s: %s\n", name.c_str(), static_cast<unsigned long long>(o.realization),
                    o.status.c_str(), o.message.c_str());
     }
   }

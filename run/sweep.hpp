@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "io/simulation_config.hpp"
+
 namespace capsflow {
 
 struct SweepPlan {
@@ -31,6 +33,11 @@ struct SweepPlan {
 };
 
 SweepPlan load_sweep_plan(const std::filesystem::path& path);  // ConfigError naming bad keys
+
+// Point p's configuration: the base, the plan's overrides, then the point's key = value pairs.
+SimulationConfig sweep_point_config(const SweepPlan& plan, std::size_t point);
+// Its folder under plan.out_dir: "point_000", "point_001", ...
+std::string sweep_point_name(std::size_t point);
 
 // Runs every point (skipping finished realisations); rank/ranks split realisations as ensembles do.
 // A failed or diverged realisation does not stop the others; returns how many this rank had.
