@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Fig. 3a-d and the spring-band check at membrane level 2 from settled capsules (docs/reproduction.md,
-# "Fig. 3a-d at level 2").
-# Usage: scripts/reproduce_level2_fig3.sh BUILD_DIR OUT_DIR        (about 6 CPU-hours; 2 cores: ~3 h)
+# Fig. 3a-d, the spring-band check and the other model choices at membrane level 2 from settled
+# capsules (docs/reproduction.md, "Fig. 3a-d at level 2" and "Choices the paper leaves open").
+# Usage: scripts/reproduce_level2_fig3.sh BUILD_DIR OUT_DIR        (about 8 CPU-hours; 2 cores: ~4 h)
 # Each settled state is an unforced run to t = 80 from the reference shape, with the settings of the
 # sweep files (examples/sweeps/level2_settled/): flat sphere elements, long axis along x, volume
 # correction, uniform-pressure removal (the default). The sweeps start every realisation from them.
@@ -33,14 +33,21 @@ wait
 settle l2-ar2 --set capsule.aspect_ratio=2 --set time.dt=5e-4 &
 settle l2-ar4 --set capsule.aspect_ratio=4 --set time.dt=5e-4 &
 wait
-settle l2-band0.25 --set capsule.spring_band=0.25 --set time.dt=5e-4
+settle l2-band0.25 --set capsule.spring_band=0.25 --set time.dt=5e-4 &
+settle l2-c10 --set capsule.skalak_c=10 --set time.dt=5e-4 &
+wait
+settle l2-c0zero --set capsule.spontaneous_curvature=zero --set time.dt=5e-4 &
+settle l2-ks25 --set capsule.spring_ratio=25 --set time.dt=5e-4 &
+wait
 "$capsflow" sweep "$sweeps/fig3a_amplitude.toml" --quiet &
 "$capsflow" sweep "$sweeps/fig3b_bond_number.toml" --quiet &
 wait
 "$capsflow" sweep "$sweeps/fig3c_aspect_ratio.toml" --quiet &
 "$capsflow" sweep "$sweeps/fig3d_tau.toml" --quiet &
 wait
-"$capsflow" sweep "$sweeps/spring_band.toml" --quiet
-for s in fig3a-l2 fig3b-l2 fig3c-l2 fig3d-l2 band-l2; do "$capsflow" analyze "$s" --window 5:40 > /dev/null; done
+"$capsflow" sweep "$sweeps/spring_band.toml" --quiet &
+"$capsflow" sweep "$sweeps/model_choices.toml" --quiet &
+wait
+for s in fig3a-l2 fig3b-l2 fig3c-l2 fig3d-l2 band-l2 choices-l2; do "$capsflow" analyze "$s" --window 5:40 > /dev/null; done
 PYTHONPATH="$(realpath "$(dirname "$0")/../python")" /usr/bin/python3 -m capsflow_plots fig3 \
   fig3a-l2 fig3b-l2 fig3c-l2 fig3d-l2 --out fig3_level2
