@@ -49,14 +49,16 @@ if(CAPSFLOW_SANITIZE)
   target_link_options(capsflow_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Code version baked into every output file.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE CAPSFLOW_GIT_SHA
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CAPSFLOW_GIT_SHA)
-  set(CAPSFLOW_GIT_SHA "unknown")
-endif()
-configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/capsflow_version.hpp @ONLY)
+# Code version baked into every output file, taken at every build (cmake/write_version.cmake).
+set(CAPSFLOW_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/capsflow_version.hpp)
+set(CAPSFLOW_WRITE_VERSION ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DOUTPUT=${CAPSFLOW_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION}
+    -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake)
+execute_process(COMMAND ${CAPSFLOW_WRITE_VERSION})
+add_custom_target(capsflow_version_header COMMAND ${CAPSFLOW_WRITE_VERSION}
+  BYPRODUCTS ${CAPSFLOW_VERSION_HEADER} COMMENT "Code version (git describe)" VERBATIM)
+# The built-in demo is examples/small.toml's text: reconfigure when it changes.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/small.toml)
 file(READ examples/small.toml CAPSFLOW_DEFAULT_CONFIG)
 configure_file(cmake/default_config.hpp.in ${PROJECT_BINARY_DIR}/generated/capsflow_default_config.hpp @ONLY)
 
