@@ -1,5 +1,6 @@
 #include "run/sweep.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -17,13 +18,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A swept value as TOML text, as short as reads back to the same value: "0.1", not toml++'s
+// "0.10000000000000001" (the text goes into overrides, progress lines and sweep.csv).
 std::string value_text(const toml::node& node) {
-  std::ostringstream out;
   if (const auto* s = node.as_string()) {
-    out << '"' << s->get() << '"';
-  } else {
-    node.visit([&](const auto& v) { out << v; });
+    std::string out = "\"";
+    for (const char c : s->get()) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + '"';
   }
+  if (const auto* f = node.as_floating_point()) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, f->get()).ptr;
+    std::string out(buffer, end);
+    if (out.find_first_of(".eni") == std::string::npos) out += ".0";  // stays a TOML float
+    return out;
+  }
+  if (const auto* a = node.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + value_text(*a->get(i));
+    return out + "]";
+  }
+  std::ostringstream out;
+  node.visit([&](const auto& v) { out << v; });
   return out.str();
 }
 

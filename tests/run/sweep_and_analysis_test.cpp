@@ -44,12 +44,34 @@ TEST_F(SweepPlanTest, TogetherKeysVaryInLockstepAsOneAxisOfTheProduct) {
     ASSERT_EQ(plan.points[p].size(), 3u);
     EXPECT_DOUBLE_EQ(std::stod(plan.points[p][2]), 5e-4 * std::stod(plan.points[p][1])) << "point " << p;
   }
-  EXPECT_EQ(plan.points[0][0], "[ 2, 2, 0 ]");
-  EXPECT_EQ(plan.points[3][0], "[ 5, 5, 0 ]");
+  EXPECT_EQ(plan.points[0][0], "[2, 2, 0]");
+  EXPECT_EQ(plan.points[3][0], "[5, 5, 0]");
   EXPECT_DOUBLE_EQ(std::stod(plan.points[4][1]), 1.0);
 
   std::ofstream(dir_ / "only.toml") << "[together]\n\"capsule.bond_number\" = [0.5, 1.0]\n\"time.dt\" = [2.5e-4, 5e-4]\n";
   EXPECT_EQ(load_sweep_plan(dir_ / "only.toml").points.size(), 2u);
+}
+
+TEST_F(SweepPlanTest, ValuesAreTheShortestTextThatReadsBack) {
+  // Keys in sorted order: capsule.skalak_c, forcing.amplitude, run.initial_state. The first
+  // initial state, a TOML literal string, holds a quote and a backslash.
+  std::ofstream(dir_ / "s.toml") << "[together]\n\"capsule.skalak_c\" = [0.1, 10.0, 3e-5]\n"
+                                    "\"forcing.amplitude\" = [[5.6125, 5.6125, 0.0], [1, 1, 0], [1e4, 0.0, -2.5]]\n"
+                                    "\"run.initial_state\" = ['a\"b\\c.h5', \"\", \"s.h5\"]\n";
+  const SweepPlan plan = load_sweep_plan(dir_ / "s.toml");
+  ASSERT_EQ(plan.points.size(), 3u);
+  EXPECT_EQ(plan.points[0][0], "0.1");  // toml++ alone writes 0.10000000000000001
+  EXPECT_EQ(plan.points[1][0], "10.0");  // still a float
+  EXPECT_EQ(plan.points[2][0], "3e-05");
+  EXPECT_EQ(plan.points[0][1], "[5.6125, 5.6125, 0.0]");
+  EXPECT_EQ(plan.points[2][1], "[10000.0, 0.0, -2.5]");
+  EXPECT_EQ(plan.points[0][2], "\"a\\\"b\\\\c.h5\"");
+  // Each text is what the point's configuration reads back.
+  const SimulationConfig first = sweep_point_config(plan, 0);
+  EXPECT_EQ(first.run.initial_state, "a\"b\\c.h5");
+  EXPECT_EQ(first.capsule.skalak_c, 0.1);
+  EXPECT_EQ(first.forcing.amplitude[0], 5.6125);
+  EXPECT_EQ(sweep_point_config(plan, 2).capsule.skalak_c, 3e-5);
 }
 
 TEST_F(SweepPlanTest, TogetherKeysOfDifferentLengthsOrAlsoInParametersAreRejected) {
