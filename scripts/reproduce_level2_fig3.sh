@@ -39,9 +39,7 @@ wait
 settle l2-c0zero --set capsule.spontaneous_curvature=zero --set time.dt=5e-4 &
 settle l2-ks25 --set capsule.spring_ratio=25 --set time.dt=5e-4 &
 wait
-settle l2-c0.1 --set capsule.skalak_c=0.1 --set time.dt=5e-4 &
-settle l2-c0.1-band0.25 --set capsule.skalak_c=0.1 --set capsule.spring_band=0.25 --set time.dt=5e-4 &
-wait
+settle l2-c0.1 --set capsule.skalak_c=0.1 --set time.dt=5e-4
 "$capsflow" sweep "$sweeps/fig3a_amplitude.toml" --quiet &
 "$capsflow" sweep "$sweeps/fig3b_bond_number.toml" --quiet &
 wait
