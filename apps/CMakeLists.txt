@@ -13,4 +13,3 @@ if(CAPSFLOW_ENABLE_MPI)
   target_link_libraries(capsflow PRIVATE MPI::MPI_CXX)
   target_compile_definitions(capsflow PRIVATE CAPSFLOW_HAVE_MPI)
 endif()
-add_dependencies(capsflow capsflow_version_header)  # includes capsflow_version.hpp

@@ -7,11 +7,11 @@
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
-#include "capsflow_version.hpp"
+#include "base/code_version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"capsflow: deformable microcapsules in Stokes flow (BEM-FEM)"};
-  app.set_version_flag("--version", std::string(capsflow::kVersion) + " (" + capsflow::kGitSha + ")");
+  app.set_version_flag("--version", std::string(capsflow::release_version()) + " (" + capsflow::git_revision() + ")");
   app.require_subcommand(1);
   capsflow::apps::register_run_command(app);
   capsflow::apps::register_ensemble_command(app);

@@ -26,7 +26,7 @@
 #include "analysis/migration_table.hpp"
 #include "apps/commands.hpp"
 #include "base/atomic_file.hpp"
-#include "capsflow_version.hpp"
+#include "base/code_version.hpp"
 #include "theory/asymptotic_velocity.hpp"
 #include "theory/ensemble.hpp"
 #include "theory/theory_config.hpp"
@@ -127,7 +127,7 @@ std::string resolved_config_comment(const TheoryConfig& c) {
   std::ostringstream toml_text;
   toml_text << to_toml(c);
   std::ostringstream out;
-  out << "# capsflow theory " << kVersion << " (" << kGitSha << "), format 1\n";
+  out << "# capsflow theory " << release_version() << " (" << git_revision() << "), format 1\n";
   out << "# u_z: control-variate estimate of <dz/dt>; u_displacement: (z(T)-z(0))/T averaged\n";
   std::string line;
   std::istringstream lines(toml_text.str());
@@ -281,7 +281,7 @@ void run_theory(const Arguments& a) {
     toml::array table;
     for (const auto& r : rows) table.push_back(row_table(r));
     toml::table out{{"config", to_toml(base)},
-                    {"version", std::string(kVersion) + " (" + kGitSha + ")"},
+                    {"version", std::string(release_version()) + " (" + git_revision() + ")"},
                     {"tau_d", deformation_relaxation_time(base.model)},
                     {"c0_small_tau", small_tau_prefactor(base.model)},
                     {"rows", table}};

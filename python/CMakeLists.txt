@@ -30,4 +30,3 @@ add_dependencies(capsflow_python capsflow_python_package)
 set(CAPSFLOW_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "Install folder of the capsflow package")
 install(TARGETS capsflow_python LIBRARY DESTINATION ${CAPSFLOW_PYTHON_INSTALL_DIR}/capsflow)
 install(FILES ${CAPSFLOW_PYTHON_SOURCES} DESTINATION ${CAPSFLOW_PYTHON_INSTALL_DIR}/capsflow)
-add_dependencies(capsflow_python capsflow_version_header)  # includes capsflow_version.hpp

@@ -1,6 +1,6 @@
 // The extension module capsflow._capsflow; capsflow/__init__.py re-exports it with a few
 // pure-Python helpers (docs/python.md).
-#include "capsflow_version.hpp"
+#include "base/code_version.hpp"
 #include "io/config_error.hpp"
 #include "mesh/mesh_error.hpp"
 #include "python/bindings.hpp"
@@ -19,7 +19,7 @@ void bind_errors(pybind::module_& m) {
 PYBIND11_MODULE(_capsflow, m) {
   namespace cp = capsflow::python;
   m.doc() = "capsflow C++ core (BEM Stokes flow + FEM membrane), see help(capsflow).";
-  m.attr("__version__") = std::string(capsflow::kVersion) + "+" + capsflow::kGitSha;
+  m.attr("__version__") = std::string(capsflow::release_version()) + "+" + capsflow::git_revision();
   cp::bind_errors(m);
   cp::bind_mesh(m);
   cp::bind_stokes(m);

@@ -4,4 +4,3 @@ add_library(capsflow_run
   ensemble.cpp
   sweep.cpp)
 target_link_libraries(capsflow_run PUBLIC capsflow_options capsflow_model capsflow_io capsflow_analysis capsflow_time capsflow_forcing PRIVATE PkgConfig::TOMLPP)
-add_dependencies(capsflow_run capsflow_version_header)  # includes capsflow_version.hpp

@@ -1,0 +1,10 @@
+#include "base/code_version.hpp"
+
+#include "capsflow_version.hpp"
+
+namespace capsflow {
+
+const char* release_version() { return kVersion; }
+const char* git_revision() { return kGitSha; }
+
+}  // namespace capsflow
