@@ -50,12 +50,11 @@ if(CAPSFLOW_SANITIZE)
 endif()
 
 # Code version baked into every output file, taken at every build (cmake/write_version.cmake).
+# Only base/code_version.cpp includes the header (capsflow_base depends on this target).
 set(CAPSFLOW_VERSION_HEADER ${PROJECT_BINARY_DIR}/generated/capsflow_version.hpp)
-set(CAPSFLOW_WRITE_VERSION ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DOUTPUT=${CAPSFLOW_VERSION_HEADER} -DPROJECT_VERSION=${PROJECT_VERSION}
-    -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake)
-execute_process(COMMAND ${CAPSFLOW_WRITE_VERSION})
-add_custom_target(capsflow_version_header COMMAND ${CAPSFLOW_WRITE_VERSION}
+add_custom_target(capsflow_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CAPSFLOW_VERSION_HEADER}
+          -DPROJECT_VERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${CAPSFLOW_VERSION_HEADER} COMMENT "Code version (git describe)" VERBATIM)
 # The built-in demo is examples/small.toml's text: reconfigure when it changes.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS examples/small.toml)

@@ -1,9 +1,10 @@
 // `capsflow sweep SWEEP.toml`: a parameter sweep times N realisations (run/sweep.hpp).
 #include <CLI/CLI.hpp>
 
-#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
@@ -15,21 +16,21 @@ namespace {
 // What a sweep would run: one line per point with its values, step count and initial state, so a
 // week-long sweep's typos and missing settled states show before it starts.
 void print_sweep_plan(const SweepPlan& plan) {
-  long long steps = 0;
+  std::int64_t steps = 0;
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
     const SimulationConfig config = sweep_point_config(plan, p);
-    const long long point_steps = std::llround(config.time.t_end / config.time.dt);
+    const std::int64_t point_steps = total_steps(config.time);
     steps += point_steps * plan.realizations;
     std::printf("%s", sweep_point_name(p).c_str());
     for (std::size_t a = 0; a < plan.keys.size(); ++a)
       std::printf("  %s=%s", plan.keys[a].c_str(), plan.points[p][a].c_str());
-    std::printf("  (%lld steps", point_steps);
+    std::printf("  (%lld steps", static_cast<long long>(point_steps));
     if (!config.run.initial_state.empty() && !std::filesystem::exists(config.run.initial_state))
       std::printf("; initial state %s not found yet", config.run.initial_state.c_str());
     std::printf(")\n");
   }
   std::printf("sweep %s: %zu points x %d realisations, %lld RK steps in all; nothing was run\n",
-              plan.out_dir.c_str(), plan.points.size(), plan.realizations, steps);
+              plan.out_dir.c_str(), plan.points.size(), plan.realizations, static_cast<long long>(steps));
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 //              remove_uniform_pressure
 //   [run]      seed, realization, initial_state
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -69,6 +70,9 @@ struct TimeConfig {
   double t_end = 50.0;                    // (0, 1e6]
   IntegratorType integrator = IntegratorType::rk2;
 };
+
+// Steps from t = 0 to t_end: what a run takes and what `sweep --dry-run` reports.
+inline std::int64_t total_steps(const TimeConfig& time) { return std::llround(time.t_end / time.dt); }
 
 struct OutputConfig {
   int trajectory_every = 20;        // steps between trajectory rows, >= 1

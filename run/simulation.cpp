@@ -170,7 +170,7 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
                            config.run.seed, config.run.realization, config.time.dt);
   const CapsuleStateLayout& layout = model.layout();
   const double dt = config.time.dt;
-  const std::int64_t total_steps = std::llround(config.time.t_end / dt);
+  const std::int64_t total_steps = capsflow::total_steps(config.time);
 
   Eigen::VectorXd y = model.initial_state();
   if (from_saved_state) {
