@@ -12,3 +12,6 @@ if(CAPSFLOW_ENABLE_CUDA)
   add_executable(gpu_far_field_bench gpu_far_field_bench.cpp)
   target_link_libraries(gpu_far_field_bench PRIVATE capsflow_gpu capsflow_model capsflow_options)
 endif()
+
+# Lets valgrind start programs that link Highway (bench/hwy_timer_stub.cpp; scripts/callgrind_count.sh).
+add_library(hwy_timer_stub SHARED hwy_timer_stub.cpp)
