@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <string>
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
+#include "base/stop_request.hpp"
 #include "io/simulation_config.hpp"
 #include "run/ensemble.hpp"
 
@@ -39,12 +41,22 @@ void register_ensemble_command(CLI::App& app) {
     options.ranks = mpi.size();
     options.progress = !args->quiet;
     const auto outcomes = mpi.gather_outcomes(run_ensemble(config, options));
-    if (mpi.rank() != 0) return;
+    if (mpi.rank() != 0) {
+      if (stop_requested()) throw Interrupted("rank " + std::to_string(mpi.rank()) + " stopped on request");
+      return;
+    }
     write_ensemble_status(options.out_dir, config, outcomes);
-    int failed = 0;
-    for (const auto& o : outcomes) failed += (o.status == "diverged" || o.status == "failed");
+    int failed = 0, unfinished = 0;
+    for (const auto& o : outcomes) {
+      failed += (o.status == "diverged" || o.status == "failed");
+      unfinished += (o.status == "interrupted" || o.status == "not started");
+    }
     std::printf("ensemble %s: %zu realisations, %d failed; analyse with `capsflow analyze %s`\n",
                 args->out.c_str(), outcomes.size(), failed, args->out.c_str());
+    if (unfinished > 0) {
+      throw Interrupted("ensemble " + args->out + " stopped on request with " + std::to_string(unfinished) +
+                        " realisation(s) unfinished (checkpoints kept); rerun the same command to continue");
+    }
     if (failed > 0) throw std::runtime_error(std::to_string(failed) + " realisation(s) failed, see " + args->out + "/ensemble.json");
   });
 }

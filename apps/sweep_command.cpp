@@ -8,6 +8,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
+#include "base/stop_request.hpp"
 #include "run/sweep.hpp"
 
 namespace capsflow::apps {
@@ -56,6 +57,10 @@ void register_sweep_command(CLI::App& app) {
     const MpiContext& mpi = MpiContext::instance();
     const int failed = run_sweep(plan, mpi.rank(), mpi.size(), !args->quiet);
     mpi.barrier();
+    if (stop_requested()) {
+      throw Interrupted("sweep " + plan.out_dir.string() +
+                        " stopped on request (checkpoints kept); rerun the same command to continue");
+    }
     if (mpi.rank() == 0)
       std::printf("sweep %s: %zu points; analyse with `capsflow analyze %s`\n", plan.out_dir.c_str(),
                   plan.points.size(), plan.out_dir.c_str());

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "base/atomic_file.hpp"
+#include "base/stop_request.hpp"
 #include "io/config_error.hpp"
 #include "io/json_writer.hpp"
 #include "run/simulation.hpp"
@@ -35,11 +36,14 @@ RealizationOutcome run_one(const SimulationConfig& base, const EnsembleOptions& 
   run.out_dir = realization_directory(options.out_dir, k);
   run.progress = false;
   if (completed(run.out_dir)) return {k, "skipped", "already completed"};
+  if (stop_requested()) return {k, "not started", "stop requested before it started"};
   run.resume = fs::exists(run.out_dir / "checkpoint.h5") && fs::exists(run.out_dir / "config.toml");
   run.overwrite = !run.resume;
   try {
     run_simulation(config, run);
     return {k, "completed", ""};
+  } catch (const Interrupted& e) {
+    return {k, "interrupted", e.what()};
   } catch (const SimulationDiverged& e) {
     return {k, "diverged", e.what()};
   } catch (const std::exception& e) {

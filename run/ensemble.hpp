@@ -5,7 +5,8 @@
 // (seed, k) only and every operator sums per target in a fixed order).
 // Resumable: finished realisations (summary.json with status "completed") are skipped, interrupted
 // ones (checkpoint.h5 present) resume, others start afresh; a failing realisation is reported in
-// ensemble.json and does not stop the others.
+// ensemble.json and does not stop the others. A stop request (base/stop_request.hpp) ends the
+// running realisations at their next step, with checkpoints, and starts no others.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -26,7 +27,8 @@ struct EnsembleOptions {
 
 struct RealizationOutcome {
   std::uint64_t realization;
-  std::string status;   // "completed", "skipped" (already done), "diverged", "failed"
+  std::string status;   // "completed", "skipped" (already done), "diverged", "failed",
+                        // "interrupted", "not started" (a stop request came first)
   std::string message;
 };
 

@@ -8,6 +8,7 @@
 
 #include "base/atomic_file.hpp"
 #include "base/code_version.hpp"
+#include "base/stop_request.hpp"
 #include "forcing/body_acceleration.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
@@ -205,6 +206,10 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
     previous_wall = c.wall_seconds;
     if (c.has_noise && forcing.noise()) forcing.noise()->restore(c.noise_step, c.noise_value);
     summary.resumed = true;
+    if (options.progress) {
+      std::fprintf(stderr, "resuming %s from step %lld (t = %.6g)\n", dir.string().c_str(),
+                   static_cast<long long>(step), static_cast<double>(step) * dt);
+    }
   } else {
     write_file_atomically(dir / "config.toml", [&](std::ostream& out) {
       out << "# capsflow " << code_version() << ", resolved configuration (format 1)\n" << resolved;
@@ -323,9 +328,16 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
       const auto now = Clock::now();
       const bool by_steps = config.output.checkpoint_every > 0 && step % config.output.checkpoint_every == 0;
       const bool by_clock = std::chrono::duration<double>(now - last_checkpoint).count() > config.output.checkpoint_seconds;
-      if (by_steps || by_clock || step == total_steps) {
+      const bool stopping = stop_requested();
+      if (by_steps || by_clock || stopping || step == total_steps) {
         checkpoint(step, y);
         last_checkpoint = now;
+      }
+      if (stopping && step < total_steps) {
+        status = "interrupted";
+        message = "stopped by signal " + std::to_string(stop_signal()) + " at t = " + std::to_string(step * dt) +
+                  " (checkpoint written; continue with --resume)";
+        break;
       }
       if (std::chrono::duration<double>(now - last_progress).count() > 2.0) {
         // Rows past the last checkpoint are dropped again on resume, so flushing often is safe.
@@ -361,6 +373,7 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
   summary.steps_per_second = static_cast<double>(step - first_step) / std::max(elapsed, 1e-9);
   summarise_trajectory(dir, config, summary);
   write_summary(dir, config, summary, status, message);
+  if (status == "interrupted") throw Interrupted(dir.string() + ": " + message);
   if (status != "completed") throw SimulationDiverged(message + " (last good checkpoint kept in " + dir.string() + ")");
   return summary;
 }

@@ -8,7 +8,9 @@
 //                    output.checkpoint_seconds of wall time, and at exit
 //   summary.json     migration velocity over output.fit_window, volume drift, timing, status
 // A run that diverges (NaN, volume jump, collapsing mesh) stops with SimulationDiverged naming the
-// cause and time; the last good checkpoint is kept and summary.json records the failure.
+// cause and time; the last good checkpoint is kept and summary.json records the failure. A stop
+// request (SIGINT/SIGTERM, base/stop_request.hpp) ends the run after the current step with a
+// checkpoint there and summary status "interrupted", and throws Interrupted.
 #include <filesystem>
 #include <functional>
 #include <optional>

@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "base/atomic_file.hpp"
+#include "base/stop_request.hpp"
 #include "io/config_error.hpp"
 #include "io/csv.hpp"
 #include "io/simulation_config.hpp"
@@ -215,6 +216,7 @@ int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
       std::fprintf(stderr, "%s realization %llu: %s: %s\n", name.c_str(), static_cast<unsigned long long>(o.realization),
                    o.status.c_str(), o.message.c_str());
     }
+    if (stop_requested()) break;  // the points after this one start when the sweep is rerun
   }
   return failed;
 }

@@ -22,3 +22,6 @@ endif()
 add_test(NAME run.MirroredForcingGivesMirroredTrajectory
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mirror_trajectory_test.sh $<TARGET_FILE:capsflow>)
 set_tests_properties(run.MirroredForcingGivesMirroredTrajectory PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME run.SignalStopsWithCheckpointAndResumesBitwise
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_on_signal_test.sh $<TARGET_FILE:capsflow>)
+set_tests_properties(run.SignalStopsWithCheckpointAndResumesBitwise PROPERTIES LABELS integration TIMEOUT 300)
