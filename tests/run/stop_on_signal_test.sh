@@ -2,7 +2,8 @@
 # Integration test (issues 4, 5): SIGTERM stops a run after a checkpoint at the current step, with
 # summary status "interrupted" and exit status 143, and --resume continues it bitwise; SIGINT stops
 # an ensemble (exit status 130) with the running realisation checkpointed and the rest not
-# started, and rerunning the command finishes it with the same results as uninterrupted runs.
+# started, and rerunning the command finishes it with the same results as uninterrupted runs; a
+# stopped sweep starts no further point.
 set -euo pipefail
 capsflow="$1"
 work=$(mktemp -d)
@@ -60,4 +61,23 @@ cmp -s "$work/a/trajectory.csv" "$work/e/realization_0000/trajectory.csv" ||
   { echo "FAIL: realisation 0 resumed after SIGINT differs from the uninterrupted run"; exit 1; }
 [ "$(grep -o '"status": "completed"' "$work/e/ensemble.json" | wc -l)" -eq 3 ] ||
   { echo "FAIL: the rerun ensemble did not complete: $(cat "$work/e/ensemble.json")"; exit 1; }
-echo "PASS: SIGTERM/SIGINT stop runs and ensembles with checkpoints; resuming is bitwise identical"
+# A sweep stops within its first point and starts no other; rerunning it finishes both.
+{
+  echo "base = \"tiny.toml\""
+  echo "realizations = 1"
+  echo "out = \"$work/s\""
+  overrides=()
+  for ((i = 1; i < ${#settings[@]}; i += 2)); do overrides+=("\"${settings[$i]}\""); done
+  echo "set = [$(IFS=,; echo "${overrides[*]}")]"
+  echo "[parameters]"
+  echo "\"capsule.bond_number\" = [0.5, 1.0]"
+} > "$work/sweep.toml"
+"$capsflow" sweep "$work/sweep.toml" --quiet > /dev/null 2>&1 &
+stop_and_expect $! "$work/s/point_000/realization_0000/trajectory.csv" TERM 143
+grep -q '"status": "interrupted"' "$work/s/point_000/ensemble.json" || { echo "FAIL: sweep point 0 not interrupted"; exit 1; }
+[ ! -d "$work/s/point_001" ] || { echo "FAIL: sweep point 1 started after the stop request"; exit 1; }
+"$capsflow" sweep "$work/sweep.toml" --quiet > /dev/null
+for p in 000 001; do
+  grep -q '"status": "completed"' "$work/s/point_$p/ensemble.json" || { echo "FAIL: rerun sweep point $p not completed"; exit 1; }
+done
+echo "PASS: SIGTERM/SIGINT stop runs, ensembles and sweeps with checkpoints; resuming is bitwise identical"
