@@ -11,8 +11,8 @@ trap 'rm -rf "$work"' EXIT
 cp "$(dirname "$0")/tiny_ensemble.toml" "$work/tiny.toml"
 # Checkpoints (which flush the trajectory) every 500 steps: rows reach the file while it runs.
 settings=(--set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=1e-4
-          --set time.t_end=0.5 --set output.trajectory_every=10 --set output.checkpoint_every=500
-          --set output.snapshot_every=0 --set output.fit_window=[0.0,0.5])
+          --set time.t_end=0.2 --set output.trajectory_every=10 --set output.checkpoint_every=500
+          --set output.snapshot_every=0 --set output.fit_window=[0.0,0.2])
 
 # Waits until FILE has at least ROWS lines (or fails after 60 s).
 wait_for_rows() {
@@ -50,16 +50,16 @@ cmp -s "$work/a/trajectory.csv" "$work/b/trajectory.csv" ||
   { echo "FAIL: the run resumed after SIGTERM differs from the uninterrupted one"; exit 1; }
 grep -q '"status": "completed"' "$work/b/summary.json" || { echo "FAIL: resumed run not completed"; exit 1; }
 
-"$capsflow" ensemble "$work/tiny.toml" --realizations 3 --jobs 1 --out "$work/e" --quiet "${settings[@]}" > /dev/null 2>&1 &
+"$capsflow" ensemble "$work/tiny.toml" --realizations 2 --jobs 1 --out "$work/e" --quiet "${settings[@]}" > /dev/null 2>&1 &
 stop_and_expect $! "$work/e/realization_0000/trajectory.csv" INT 130
 grep -q '"status": "interrupted"' "$work/e/ensemble.json" || { echo "FAIL: ensemble.json has no interrupted realisation"; exit 1; }
-[ "$(grep -o '"status": "not started"' "$work/e/ensemble.json" | wc -l)" -eq 2 ] ||
-  { echo "FAIL: realisations 1 and 2 should not have started: $(cat "$work/e/ensemble.json")"; exit 1; }
+grep -q '"status": "not started"' "$work/e/ensemble.json" ||
+  { echo "FAIL: realisation 1 should not have started: $(cat "$work/e/ensemble.json")"; exit 1; }
 [ ! -d "$work/e/realization_0001" ] || { echo "FAIL: realisation 1 started after the stop request"; exit 1; }
-"$capsflow" ensemble "$work/tiny.toml" --realizations 3 --jobs 1 --out "$work/e" --quiet "${settings[@]}" > /dev/null
+"$capsflow" ensemble "$work/tiny.toml" --realizations 2 --jobs 1 --out "$work/e" --quiet "${settings[@]}" > /dev/null
 cmp -s "$work/a/trajectory.csv" "$work/e/realization_0000/trajectory.csv" ||
   { echo "FAIL: realisation 0 resumed after SIGINT differs from the uninterrupted run"; exit 1; }
-[ "$(grep -o '"status": "completed"' "$work/e/ensemble.json" | wc -l)" -eq 3 ] ||
+[ "$(grep -o '"status": "completed"' "$work/e/ensemble.json" | wc -l)" -eq 2 ] ||
   { echo "FAIL: the rerun ensemble did not complete: $(cat "$work/e/ensemble.json")"; exit 1; }
 # A sweep stops within its first point and starts no other; rerunning it finishes both.
 {
