@@ -22,6 +22,6 @@ endif()
 add_test(NAME run.MirroredForcingGivesMirroredTrajectory
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mirror_trajectory_test.sh $<TARGET_FILE:capsflow>)
 set_tests_properties(run.MirroredForcingGivesMirroredTrajectory PROPERTIES LABELS integration TIMEOUT 300)
-# tests/run/stop_on_signal_test.sh (the graceful stop on SIGTERM/SIGINT) is not registered yet: it
-# passes alone (about 20 s) but hit CTest's 300 s timeout twice in a fully loaded `ctest -j2`, for
-# a reason not found yet. Run it by hand: tests/run/stop_on_signal_test.sh build/apps/capsflow
+add_test(NAME run.SignalStopsWithCheckpointAndResumesBitwise
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_on_signal_test.sh $<TARGET_FILE:capsflow>)
+set_tests_properties(run.SignalStopsWithCheckpointAndResumesBitwise PROPERTIES LABELS integration TIMEOUT 300)

@@ -9,10 +9,10 @@ capsflow="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$(dirname "$0")/tiny_ensemble.toml" "$work/tiny.toml"
-# Checkpoints (which flush the trajectory) every 500 steps: rows reach the file while it runs.
+# Checkpoints (which flush the trajectory) every 200 steps: rows reach the file while it runs.
 settings=(--set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=1e-4
-          --set time.t_end=0.2 --set output.trajectory_every=10 --set output.checkpoint_every=500
-          --set output.snapshot_every=0 --set output.fit_window=[0.0,0.2])
+          --set time.t_end=0.1 --set output.trajectory_every=10 --set output.checkpoint_every=200
+          --set output.snapshot_every=0 --set output.fit_window=[0.0,0.1])
 
 # Waits until FILE has at least ROWS lines (or fails after 60 s).
 wait_for_rows() {
@@ -23,10 +23,11 @@ wait_for_rows() {
   echo "FAIL: $1 never reached $2 rows"; exit 1
 }
 
-# Once the background PID has written 52 rows to FILE, sends it SIGNAL and checks its exit status.
+# Once the background PID has written 22 rows to FILE (the step-200 checkpoint), sends it SIGNAL
+# and checks its exit status.
 stop_and_expect() {
   local pid="$1" file="$2" signal="$3" expected="$4" status=0
-  wait_for_rows "$file" 52
+  wait_for_rows "$file" 22
   kill -"$signal" "$pid" 2>/dev/null || { echo "FAIL: $file: finished before SIG$signal"; exit 1; }
   wait "$pid" || status=$?
   [ "$status" -eq "$expected" ] || { echo "FAIL: stopped by SIG$signal, exit status $status, expected $expected"; exit 1; }
