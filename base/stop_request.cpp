@@ -18,7 +18,8 @@ void install(int signal, struct sigaction* previous) {
   struct sigaction action {};
   action.sa_handler = record_stop;
   sigemptyset(&action.sa_mask);
-  // SA_RESTART: a write or fsync the signal interrupts carries on instead of failing with EINTR;
+  // SA_RESTART: a blocking system call the signal interrupts (a wait, a write to a pipe) resumes
+  // instead of failing with EINTR;
   // SA_RESETHAND: the second signal gets the default action.
   action.sa_flags = SA_RESTART | SA_RESETHAND;
   sigaction(signal, &action, previous);
