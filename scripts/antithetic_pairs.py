@@ -15,7 +15,6 @@ Usage: scripts/antithetic_pairs.py PLUS_ENSEMBLE MINUS_ENSEMBLE [--window 5:40] 
 """
 import argparse
 import json
-import math
 import os
 import sys
 
@@ -23,6 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from predict_migration import completed, load  # noqa: E402
+from sample_mean import mean_and_error  # noqa: E402
 
 
 def velocity(run, start, end):
@@ -34,13 +34,6 @@ def realisations(ensemble):
     """The completed realisation folders of an ensemble, by name."""
     names = sorted(n for n in os.listdir(ensemble) if n.startswith("realization_"))
     return {n: os.path.join(ensemble, n) for n in names if completed(os.path.join(ensemble, n))}
-
-
-def mean_and_error(values):
-    values = np.asarray(values)
-    n = len(values)
-    error = values.std(axis=0, ddof=1) / math.sqrt(n) if n > 1 else np.full(values.shape[1:], math.nan)
-    return values.mean(axis=0), error
 
 
 def pair_statistics(plus, minus, start, end, baseline=None):

@@ -11,10 +11,12 @@ FIRST and SECOND are ensemble folders (or a sweep's point_NNN). Uses `capsflow a
 only realisations completed in both count."""
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sample_mean import mean_and_error  # noqa: E402
 
 
 def analyze(capsflow, folder, window):
@@ -23,13 +25,6 @@ def analyze(capsflow, folder, window):
         command += ["--window", window]
     out = subprocess.run(command, check=True, capture_output=True, text=True).stdout
     return {r["directory"]: r for r in json.loads(out)["realizations"] if r["status"] == "completed"}
-
-
-def mean_and_error(values):
-    n = len(values)
-    mean = sum(values) / n
-    var = sum((v - mean) ** 2 for v in values) / (n - 1) if n > 1 else float("nan")
-    return mean, math.sqrt(var / n)
 
 
 def compare(first, second):

@@ -426,13 +426,26 @@ Vec3 stokeslet_element_apply(const Vec3& x, const Vec3& a, const Vec3& b, const 
 Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                                       const Vec3& fa, const Vec3& fb, const Vec3& fc,
                                       const ElementQuadratureOptions& options, double blend_radius,
-                                      PointBuffer& points, const SphereSurface* sphere) {
+                                      PointBuffer& points, PieceBuffer& pieces,
+                                      const SphereSurface* sphere) {
   const ElementMap map = element_map(a, b, c, sphere);
   Vec3 p;
   Bary lp;
   if (on_patch_inside(x, a, b, c, map, p, lp))
     return in_plane_apply(x, p, lp, a, b, c, fa, fb, fc, options.angular_points,
                           inverse_square(blend_radius), map);
+  if (!sphere) {
+    for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
+                            [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,
+                                const Vec3& f1, const Vec3& f2, double area) {
+      double* piece = pieces.append();
+      for (int i = 0; i < 3; ++i) {
+        piece[i] = p0[i], piece[3 + i] = p1[i], piece[6 + i] = p2[i];
+        piece[9 + i] = area * f0[i], piece[12 + i] = area * f1[i], piece[15 + i] = area * f2[i];
+      }
+    });
+    return Vec3::Zero();
+  }
   const TriangleRule7& rule = radon_rule7();
   for_each_adaptive_piece(x, a, b, c, fa, fb, fc, options, map,
                           [&](const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& f0,

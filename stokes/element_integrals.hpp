@@ -76,14 +76,15 @@ Vec3 stokeslet_element_apply(const Vec3& x, const Vec3& a, const Vec3& b, const 
                              const SphereSurface* sphere = nullptr);
 
 // stokeslet_element_apply with the kernel evaluation deferred: in the in-plane (singular) case the
-// result is returned; otherwise zero is returned and the adaptive rule's points y_q with weighted
-// densities w_q A_piece f(y_q) are appended to `points`, for the caller to sum psi G over all of a
-// target's points in one vectorised pass (blended_point_sum; the same quadrature, equal to
+// result is returned; otherwise zero is returned and the adaptive rule's accepted pieces are
+// appended to `pieces` (flat elements) or their points y_q with weighted densities
+// w_q A_piece f(y_q) to `points` (curved ones), for the caller to sum psi G over all of a target's
+// points in one vectorised pass (flat_piece_sum, blended_point_sum; the same quadrature, equal to
 // round-off).
 Vec3 stokeslet_element_apply_deferred(const Vec3& x, const Vec3& a, const Vec3& b, const Vec3& c,
                                       const Vec3& fa, const Vec3& fb, const Vec3& fc,
                                       const ElementQuadratureOptions& options, double blend_radius,
-                                      PointBuffer& points,
+                                      PointBuffer& points, PieceBuffer& pieces,
                                       const SphereSurface* sphere = nullptr);
 
 }  // namespace capsflow

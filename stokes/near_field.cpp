@@ -6,10 +6,28 @@
 #include <hwy/highway.h>
 
 #include "stokes/stokeslet_simd-inl.h"
+#include "stokes/triangle_quadrature.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace capsflow::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
+
+// Adds psi G f of the lanes in `inside` (s = r2 / rho^2 there in (kCoincidentPoint, 1)) to the
+// accumulators.
+template <class D, class V = hn::Vec<D>, class M>
+HWY_INLINE void AddBlendedStokeslets(D d, M inside, V rx, V ry, V rz, V r2, V s, V fx, V fy, V fz,
+                                     V& ax, V& ay, V& az) {
+  const V one = hn::Set(d, 1.0);
+  const V t = hn::Sub(one, s);
+  const V psi = hn::Mul(hn::Mul(t, hn::Mul(t, t)), hn::MulAdd(hn::Set(d, 3.0), s, one));
+  const V inv_r = hn::IfThenElseZero(inside, rsqrt_f64(d, r2));
+  const V a = hn::Mul(psi, inv_r);
+  const V rf = hn::MulAdd(rz, fz, hn::MulAdd(ry, fy, hn::Mul(rx, fx)));
+  const V b = hn::Mul(hn::Mul(a, rf), hn::Mul(inv_r, inv_r));
+  ax = hn::MulAdd(rx, b, hn::MulAdd(fx, a, ax));
+  ay = hn::MulAdd(ry, b, hn::MulAdd(fy, a, ay));
+  az = hn::MulAdd(rz, b, hn::MulAdd(fz, a, az));
+}
 
 void BlendedPointSum(const BlendedPoints& p, const PointRange* ranges, int range_count, double x,
                      double y, double z, double inv_rho2, double* out) {
@@ -17,7 +35,7 @@ void BlendedPointSum(const BlendedPoints& p, const PointRange* ranges, int range
   using V = hn::Vec<decltype(d)>;
   const int lanes = static_cast<int>(hn::Lanes(d));
   const V tx = hn::Set(d, x), ty = hn::Set(d, y), tz = hn::Set(d, z);
-  const V k = hn::Set(d, inv_rho2), one = hn::Set(d, 1.0), three = hn::Set(d, 3.0);
+  const V k = hn::Set(d, inv_rho2), one = hn::Set(d, 1.0);
   const V zero = hn::Zero(d);
   const V coincident = hn::Set(d, kCoincidentPoint);
   V ax = zero, ay = zero, az = zero;
@@ -31,16 +49,45 @@ void BlendedPointSum(const BlendedPoints& p, const PointRange* ranges, int range
       const V s = hn::Mul(r2, k);
       const auto inside = hn::And(in_range, hn::And(hn::Lt(s, one), hn::Gt(s, coincident)));
       if (hn::AllFalse(d, inside)) continue;
-      const V t = hn::Sub(one, s);
-      const V psi = hn::Mul(hn::Mul(t, hn::Mul(t, t)), hn::MulAdd(three, s, one));
-      const V fx = hn::LoadU(d, p.fx + i), fy = hn::LoadU(d, p.fy + i), fz = hn::LoadU(d, p.fz + i);
-      const V inv_r = hn::IfThenElseZero(inside, rsqrt_f64(d, r2));
-      const V a = hn::Mul(psi, inv_r);
-      const V rf = hn::MulAdd(rz, fz, hn::MulAdd(ry, fy, hn::Mul(rx, fx)));
-      const V b = hn::Mul(hn::Mul(a, rf), hn::Mul(inv_r, inv_r));
-      ax = hn::MulAdd(rx, b, hn::MulAdd(fx, a, ax));
-      ay = hn::MulAdd(ry, b, hn::MulAdd(fy, a, ay));
-      az = hn::MulAdd(rz, b, hn::MulAdd(fz, a, az));
+      AddBlendedStokeslets(d, inside, rx, ry, rz, r2, s, hn::LoadU(d, p.fx + i),
+                           hn::LoadU(d, p.fy + i), hn::LoadU(d, p.fz + i), ax, ay, az);
+    }
+  }
+  out[0] = hn::GetLane(hn::SumOfLanes(d, ax));
+  out[1] = hn::GetLane(hn::SumOfLanes(d, ay));
+  out[2] = hn::GetLane(hn::SumOfLanes(d, az));
+}
+
+// At most 8 lanes, so that the padded rule's 8 points are whole vectors (one on AVX-512).
+void FlatPieceSum(const double* pieces, int count, double x, double y, double z, double inv_rho2,
+                  double* out) {
+  const hn::CappedTag<double, 8> d;
+  using V = hn::Vec<decltype(d)>;
+  const int lanes = static_cast<int>(hn::Lanes(d));
+  const PaddedRule7& rule = padded_radon_rule7();
+  const V tx = hn::Set(d, x), ty = hn::Set(d, y), tz = hn::Set(d, z);
+  const V k = hn::Set(d, inv_rho2), one = hn::Set(d, 1.0);
+  const V coincident = hn::Set(d, kCoincidentPoint);
+  V ax = hn::Zero(d), ay = hn::Zero(d), az = hn::Zero(d);
+  for (int n = 0; n < count; ++n) {
+    const double* c = pieces + static_cast<std::ptrdiff_t>(n) * PieceBuffer::kPieceValues;
+    for (int q = 0; q < 8; q += lanes) {
+      const V l0 = hn::Load(d, rule.l0.data() + q), l1 = hn::Load(d, rule.l1.data() + q),
+              l2 = hn::Load(d, rule.l2.data() + q);
+      // sum_k lambda_k v_k for the corner values v_k = c[i], c[i + 3], c[i + 6]
+      const auto combine = [&](int i) {
+        return hn::MulAdd(l2, hn::Set(d, c[i + 6]),
+                          hn::MulAdd(l1, hn::Set(d, c[i + 3]), hn::Mul(l0, hn::Set(d, c[i]))));
+      };
+      const V rx = hn::Sub(tx, combine(0)), ry = hn::Sub(ty, combine(1)),
+              rz = hn::Sub(tz, combine(2));
+      const V r2 = hn::MulAdd(rz, rz, hn::MulAdd(ry, ry, hn::Mul(rx, rx)));
+      const V s = hn::Mul(r2, k);
+      const auto inside = hn::And(hn::Lt(s, one), hn::Gt(s, coincident));
+      if (hn::AllFalse(d, inside)) continue;
+      const V w = hn::Load(d, rule.weights.data() + q);
+      AddBlendedStokeslets(d, inside, rx, ry, rz, r2, s, hn::Mul(w, combine(9)),
+                           hn::Mul(w, combine(10)), hn::Mul(w, combine(11)), ax, ay, az);
     }
   }
   out[0] = hn::GetLane(hn::SumOfLanes(d, ax));
@@ -54,6 +101,7 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace capsflow {
 HWY_EXPORT(BlendedPointSum);
+HWY_EXPORT(FlatPieceSum);
 
 void PointBuffer::reserve(int points) {
   const std::size_t want = static_cast<std::size_t>(points + kPad);
@@ -73,6 +121,13 @@ std::array<double, 3> blended_point_sum(const BlendedPoints& points, const Point
                                         double inv_rho2) {
   std::array<double, 3> out{};
   HWY_DYNAMIC_DISPATCH(BlendedPointSum)(points, ranges, range_count, x, y, z, inv_rho2, out.data());
+  return out;
+}
+
+std::array<double, 3> flat_piece_sum(const double* pieces, int count, double x, double y, double z,
+                                     double inv_rho2) {
+  std::array<double, 3> out{};
+  HWY_DYNAMIC_DISPATCH(FlatPieceSum)(pieces, count, x, y, z, inv_rho2, out.data());
   return out;
 }
 

@@ -77,4 +77,33 @@ std::array<double, 3> blended_point_sum(const BlendedPoints& points, const Point
                                         int range_count, double x, double y, double z,
                                         double inv_rho2);
 
+// The flat pieces of a target's close elements (element_integrals.hpp's adaptive subdivision),
+// each stored as kPieceValues doubles: its corners p0, p1, p2 and its area times the corner
+// densities, A f0, A f1, A f2 (x, y, z each). flat_piece_sum expands them into Radon's 7 points
+// inside the vector unit, so the points never go through memory (they did through PointBuffer,
+// and writing them was most of the subdivision's cost; callgrind, stop 20).
+// clear() keeps the capacity, so a warmed-up buffer does not allocate.
+class alignas(64) PieceBuffer {  // one cache line per thread's buffer: no false sharing
+ public:
+  static constexpr int kPieceValues = 18;
+  void clear() { size_ = 0; }
+  int size() const { return size_; }
+  const double* data() const { return values_.data(); }
+  // Room for one more piece; valid until the next append.
+  double* append() {
+    if (static_cast<std::size_t>(size_ + 1) * kPieceValues > values_.size())
+      values_.resize(2 * static_cast<std::size_t>(size_ + 1) * kPieceValues + 64 * kPieceValues);
+    return values_.data() + static_cast<std::size_t>(size_++) * kPieceValues;
+  }
+
+ private:
+  std::vector<double> values_;
+  int size_ = 0;
+};
+
+// The sum above over the 7 points y_q of every piece, with f_q = w_q (sum_k lambda_k(y_q) A f_k)
+// (triangle_quadrature.hpp's rule).
+std::array<double, 3> flat_piece_sum(const double* pieces, int count, double x, double y, double z,
+                                     double inv_rho2);
+
 }  // namespace capsflow

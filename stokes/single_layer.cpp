@@ -102,7 +102,9 @@ struct SingleLayerOperator::Workspace {
   ElementGrid point_grid;
   std::vector<double> px, py, pz, pfx, pfy, pfz;
   std::vector<float> mixed_scratch;  // float sources of the mixed-precision far field
-  std::vector<PointBuffer> close_points;  // per OpenMP thread: the adaptive points of one target
+  // per OpenMP thread: the adaptive quadrature of one target's close elements (near_field.hpp)
+  std::vector<PointBuffer> close_points;  // curved elements' points
+  std::vector<PieceBuffer> close_pieces;  // flat elements' pieces
   // per OpenMP thread: the close elements' 7-point runs [7 e, 7 e + 7) of one target, merged where
   // consecutive, whose part of the blended sum the accurate integrals replace
   struct alignas(64) RunList {  // one cache line per thread's list: no false sharing
@@ -392,6 +394,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   if (w.close_points.size() < static_cast<std::size_t>(omp_get_max_threads())) {
     w.close_points.resize(omp_get_max_threads());
     for (PointBuffer& b : w.close_points) b.reserve(4096);
+    w.close_pieces.resize(omp_get_max_threads());
     w.removed_runs.resize(omp_get_max_threads());
     for (auto& list : w.removed_runs) list.runs.reserve(256);
   }
@@ -436,6 +439,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     // pass; the removed 7-point parts are summed in place in another and subtracted.
     PointBuffer& close = w.close_points[omp_get_thread_num()];
     close.clear();
+    PieceBuffer& pieces = w.close_pieces[omp_get_thread_num()];
+    pieces.clear();
     std::vector<PointRange>& removed = w.removed_runs[omp_get_thread_num()].runs;
     removed.clear();
     const auto close_element = [&](int e, double d2) {
@@ -454,7 +459,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
                                                             options_.quadrature, rho, w.curved())
                          : stokeslet_element_apply_deferred(x, a, b, c, fa, fb, fc,
                                                             options_.quadrature, rho, close,
-                                                            w.curved());
+                                                            pieces, w.curved());
       if (!removed.empty() && removed.back().end == 7 * e) {
         removed.back().end += 7;
       } else {
@@ -480,6 +485,11 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       const PointRange all{0, close.size()};
       const std::array<double, 3> extra =
           blended_point_sum(close.view(), &all, 1, x.x(), x.y(), x.z(), inv_rho2);
+      acc += Vec3(extra[0], extra[1], extra[2]);
+    }
+    if (pieces.size() > 0) {
+      const std::array<double, 3> extra =
+          flat_piece_sum(pieces.data(), pieces.size(), x.x(), x.y(), x.z(), inv_rho2);
       acc += Vec3(extra[0], extra[1], extra[2]);
     }
     velocity.col(t) = kInv8Pi * acc;

@@ -65,4 +65,18 @@ const TriangleRule7& radon_rule7() {
   return rule;
 }
 
+const PaddedRule7& padded_radon_rule7() {
+  static const PaddedRule7 padded = [] {
+    const TriangleRule7& r = radon_rule7();
+    PaddedRule7 p{};
+    for (int q = 0; q < 7; ++q) {
+      p.l0[q] = r.barycentric[q][0], p.l1[q] = r.barycentric[q][1], p.l2[q] = r.barycentric[q][2];
+      p.weights[q] = r.weights[q];
+    }
+    p.l0[7] = p.l1[7] = p.l2[7] = 1.0 / 3.0;
+    return p;
+  }();
+  return padded;
+}
+
 }  // namespace capsflow

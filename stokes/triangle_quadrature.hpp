@@ -22,4 +22,11 @@ struct TriangleRule7 {
 };
 const TriangleRule7& radon_rule7();
 
+// The same rule as four 8-lane arrays for vector code (near_field.cpp): points 0-6 as above, the
+// eighth lane the centroid with weight 0.
+struct PaddedRule7 {
+  alignas(64) std::array<double, 8> l0, l1, l2, weights;
+};
+const PaddedRule7& padded_radon_rule7();
+
 }  // namespace capsflow

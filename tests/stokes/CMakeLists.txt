@@ -1,10 +1,10 @@
 capsflow_add_test(stokes_unit_tests LABEL unit
   SOURCES quadrature_test.cpp single_layer_test.cpp sphere_surface_test.cpp element_grid_test.cpp
   LIBS capsflow_stokes)
-# The far-field kernel at every dispatched instruction set (Highway's DisableTargets).
+# The far- and near-field kernels at every dispatched instruction set (Highway's DisableTargets).
 find_package(hwy REQUIRED)
 capsflow_add_test(far_field_tests LABEL unit
-  SOURCES far_field_test.cpp
+  SOURCES far_field_test.cpp near_field_test.cpp
   LIBS capsflow_stokes hwy::hwy)
 capsflow_add_test(stokes_verification_tests LABEL verification
   SOURCES single_layer_verification_test.cpp uniform_pressure_test.cpp

@@ -1,0 +1,121 @@
+// The near field's vectorised sums (stokes/near_field.hpp) against a plain double loop with exact
+// sqrt and division, at every instruction set Highway dispatches to: the blended point sum over
+// ranges of a point set, and the flat-piece sum that expands pieces into Radon's 7 points in the
+// vector unit. Points outside the ball and on the target itself must contribute nothing.
+#include "stokes/near_field.hpp"
+
+#include <gtest/gtest.h>
+#include <hwy/targets.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "stokes/element_integrals.hpp"
+#include "stokes/triangle_quadrature.hpp"
+
+namespace capsflow {
+namespace {
+
+// psi G f summed the plain way (element_integrals.hpp's blend_weight, stokeslet.hpp).
+Vec3 reference_term(const Vec3& x, const Vec3& y, const Vec3& f, double inv_rho2) {
+  const Vec3 r = x - y;
+  const double r2 = r.squaredNorm();
+  if (r2 * inv_rho2 <= kCoincidentPoint) return Vec3::Zero();
+  const double psi = blend_weight(r2, inv_rho2);
+  if (psi == 0.0) return Vec3::Zero();
+  const double d = std::sqrt(r2);
+  return psi * (f / d + r * r.dot(f) / (d * d * d));
+}
+
+std::vector<std::int64_t> available_targets() {
+  std::vector<std::int64_t> targets;
+  for (std::int64_t bit = 1; bit != 0 && bit <= HWY_SCALAR; bit <<= 1)
+    if ((hwy::SupportedTargets() & bit) != 0 && (HWY_TARGETS & bit) != 0) targets.push_back(bit);
+  return targets;
+}
+
+double relative_error(const std::array<double, 3>& u, const Vec3& ref) {
+  return (Vec3(u[0], u[1], u[2]) - ref).norm() / ref.norm();
+}
+
+// Random flat pieces around the origin (some reaching past rho = 1), one with a corner on the
+// target, whose Radon points then lie near it but not on it.
+struct Pieces {
+  std::vector<double> values;
+  int count = 0;
+};
+
+Pieces random_pieces(int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> centre(-0.9, 0.9), corner(-0.15, 0.15), density(-1.0, 1.0);
+  Pieces p;
+  for (int n = 0; n < count; ++n) {
+    const Vec3 c(centre(rng), centre(rng), centre(rng));
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 v = n == 0 && k == 0 ? Vec3::Zero() : Vec3(c + Vec3(corner(rng), corner(rng), corner(rng)));
+      for (int i = 0; i < 3; ++i) p.values.push_back(v[i]);
+    }
+    for (int k = 0; k < 9; ++k) p.values.push_back(density(rng));
+    ++p.count;
+  }
+  return p;
+}
+
+TEST(NearField, FlatPieceSumMatchesPlainLoopAtEveryDispatchedInstructionSet) {
+  const Pieces pieces = random_pieces(157, 5);
+  const TriangleRule7& rule = radon_rule7();
+  const Vec3 x = Vec3::Zero();
+  const double inv_rho2 = 1.0;
+  Vec3 ref = Vec3::Zero();
+  for (int n = 0; n < pieces.count; ++n) {
+    const double* c = pieces.values.data() + PieceBuffer::kPieceValues * n;
+    for (int q = 0; q < 7; ++q) {
+      const auto& l = rule.barycentric[q];
+      Vec3 y = Vec3::Zero(), f = Vec3::Zero();
+      for (int k = 0; k < 3; ++k) {
+        y += l[k] * Vec3(c[3 * k], c[3 * k + 1], c[3 * k + 2]);
+        f += l[k] * Vec3(c[9 + 3 * k], c[10 + 3 * k], c[11 + 3 * k]);
+      }
+      ref += reference_term(x, y, rule.weights[q] * f, inv_rho2);
+    }
+  }
+  const std::vector<std::int64_t> targets = available_targets();
+  ASSERT_FALSE(targets.empty());
+  for (std::int64_t target : targets) {
+    hwy::DisableTargets(target - 1);
+    const auto u = flat_piece_sum(pieces.values.data(), pieces.count, x.x(), x.y(), x.z(), inv_rho2);
+    EXPECT_LT(relative_error(u, ref), 1e-14) << hwy::TargetName(target);
+  }
+  hwy::DisableTargets(0);
+}
+
+TEST(NearField, BlendedPointSumMatchesPlainLoopOverRangesAtEveryDispatchedInstructionSet) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  const int n = 203;  // ranges end at no multiple of a vector width
+  std::vector<double> px, py, pz, fx, fy, fz;
+  for (int i = 0; i < n + PointBuffer::kPad; ++i) {
+    const bool pad = i >= n;
+    px.push_back(pad ? 0.0 : u(rng)), py.push_back(pad ? 0.0 : u(rng)), pz.push_back(pad ? 0.0 : u(rng));
+    fx.push_back(pad ? 0.0 : u(rng)), fy.push_back(pad ? 0.0 : u(rng)), fz.push_back(pad ? 0.0 : u(rng));
+  }
+  px[17] = py[17] = pz[17] = 0.25;  // on the target: skipped
+  const Vec3 x(0.25, 0.25, 0.25);
+  const double inv_rho2 = 1.0 / 0.81;
+  const std::array<PointRange, 3> ranges{PointRange{0, 41}, PointRange{50, 51}, PointRange{77, n}};
+  Vec3 ref = Vec3::Zero();
+  for (const PointRange& r : ranges)
+    for (int i = r.begin; i < r.end; ++i)
+      ref += reference_term(x, Vec3(px[i], py[i], pz[i]), Vec3(fx[i], fy[i], fz[i]), inv_rho2);
+  const BlendedPoints points{px.data(), py.data(), pz.data(), fx.data(), fy.data(), fz.data()};
+  for (std::int64_t target : available_targets()) {
+    hwy::DisableTargets(target - 1);
+    const auto sum = blended_point_sum(points, ranges.data(), 3, x.x(), x.y(), x.z(), inv_rho2);
+    EXPECT_LT(relative_error(sum, ref), 1e-14) << hwy::TargetName(target);
+  }
+  hwy::DisableTargets(0);
+}
+
+}  // namespace
+}  // namespace capsflow
