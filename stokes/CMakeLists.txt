@@ -4,11 +4,12 @@ add_library(capsflow_stokes
   element_grid.cpp
   far_field.cpp
   near_field.cpp
+  polar_rule.cpp
   sphere_surface.cpp
   single_layer.cpp
   rigid_body.cpp
   uniform_pressure.cpp)
 # Highway (Debian's libhwy-dev) for the explicit-SIMD kernels, dispatched at run time
-# (far_field.cpp, near_field.cpp); no fast-math flag anywhere.
+# (far_field.cpp, near_field.cpp, polar_rule.cpp); no fast-math flag anywhere.
 find_package(hwy REQUIRED)
 target_link_libraries(capsflow_stokes PUBLIC capsflow_mesh capsflow_options PRIVATE hwy::hwy)

@@ -1,8 +1,10 @@
 #include "stokes/element_integrals.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
+#include "stokes/polar_rule.hpp"
 #include "stokes/triangle_quadrature.hpp"
 
 namespace capsflow {
@@ -195,46 +197,22 @@ double inverse_square(double blend_radius) {
 }
 
 // The same integrals applied to a linear density, without forming the blocks (the apply calls of
-// single_layer.cpp): polar_subtriangle for sum_k B_k f_k. With no cut-off inside the sub-triangle
-// (u_max = 1) the radial moments of psi = 1 - 6 s^2 + 8 s^3 - 3 s^4, s = u^2 a, a = |d|^2 / rho^2,
-// are taken in closed form: int_0^1 u^k psi du = 1/(k+1) - 6a^2/(k+5) + 8a^3/(k+7) - 3a^4/(k+9)
-// (the 5-point Gauss rule of polar_subtriangle is exact for them too: equal to round-off).
+// single_layer.cpp): polar_subtriangle for sum_k B_k f_k, the angular nodes summed in the vector
+// unit (polar_rule.hpp; radial moments in closed form where the ray stays inside the ball).
 Vec3 polar_subtriangle_apply(const Vec3& p, const Vec3& q1, const Vec3& q2, const Vec3& fp,
                              const Vec3& f1, const Vec3& f2, int points, double inv_rho2) {
   const Vec3 d0 = q1 - p, e = q2 - q1;
   const double area = 0.5 * d0.cross(q2 - p).norm();
   if (area <= 1e-15 * e.squaredNorm()) return Vec3::Zero();
-  const GaussRule& radial = cached_gauss(5);
-  Vec3 u = Vec3::Zero();
-  for_each_angle(d0, e, points, [&](double v, double wv) {
-    const Vec3 d = d0 + v * e;
-    const double dn2 = d.squaredNorm();
-    const double dn = std::sqrt(dn2);
-    double m0 = 0.5, m1 = 0.5;
-    if (inv_rho2 > 0.0) {
-      const double a = dn2 * inv_rho2;
-      if (a <= 1.0) {
-        const double a2 = a * a, a3 = a2 * a, a4 = a2 * a2;
-        const double i0 = 1.0 - 1.2 * a2 + 8.0 / 7.0 * a3 - a4 / 3.0;
-        m1 = 0.5 - a2 + a3 - 0.3 * a4;
-        m0 = i0 - m1;
-      } else {
-        const double u_max = 1.0 / std::sqrt(a);
-        m0 = m1 = 0.0;
-        for (std::size_t q = 0; q < radial.nodes.size(); ++q) {
-          const double uq = u_max * radial.nodes[q];
-          const double psi = u_max * radial.weights[q] * blend_weight(uq * uq * dn2, inv_rho2);
-          m0 += (1.0 - uq) * psi;
-          m1 += uq * psi;
-        }
-      }
-    }
-    const double w = 2.0 * wv * area / dn;
-    const Vec3 f = m0 * fp + m1 * (f1 + v * (f2 - f1));
-    const Vec3 dh = d / dn;
-    u += w * (f + dh * dh.dot(f));
-  });
-  return u;
+  std::array<double, 64> v, w;
+  int count = 0;
+  for_each_angle(d0, e, points, [&](double vg, double wg) { v[count] = vg, w[count++] = wg; });
+  for (int g = count; g < std::min(64, (count + 7) / 8 * 8); ++g) v[g] = w[g] = 0.0;  // whole vectors
+  const PolarSubtriangle tri{{d0.x(), d0.y(), d0.z()}, {e.x(), e.y(), e.z()},
+                             {fp.x(), fp.y(), fp.z()}, {f1.x(), f1.y(), f1.z()},
+                             {f2.x(), f2.y(), f2.z()}, area};
+  const std::array<double, 3> u = polar_subtriangle_sum(tri, v.data(), w.data(), count, inv_rho2);
+  return Vec3(u[0], u[1], u[2]);
 }
 
 // The near-element subdivision: T is split into four at its edge midpoints, recursively, until

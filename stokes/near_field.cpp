@@ -53,9 +53,7 @@ void BlendedPointSum(const BlendedPoints& p, const PointRange* ranges, int range
                            hn::LoadU(d, p.fy + i), hn::LoadU(d, p.fz + i), ax, ay, az);
     }
   }
-  out[0] = hn::GetLane(hn::SumOfLanes(d, ax));
-  out[1] = hn::GetLane(hn::SumOfLanes(d, ay));
-  out[2] = hn::GetLane(hn::SumOfLanes(d, az));
+  StoreLaneSums(d, ax, ay, az, out);
 }
 
 // At most 8 lanes, so that the padded rule's 8 points are whole vectors (one on AVX-512).
@@ -90,9 +88,7 @@ void FlatPieceSum(const double* pieces, int count, double x, double y, double z,
                            hn::Mul(w, combine(10)), hn::Mul(w, combine(11)), ax, ay, az);
     }
   }
-  out[0] = hn::GetLane(hn::SumOfLanes(d, ax));
-  out[1] = hn::GetLane(hn::SumOfLanes(d, ay));
-  out[2] = hn::GetLane(hn::SumOfLanes(d, az));
+  StoreLaneSums(d, ax, ay, az, out);
 }
 
 }  // namespace capsflow::HWY_NAMESPACE

@@ -1,6 +1,7 @@
-// Per-target Highway helpers of the Stokeslet kernels (far_field.cpp, near_field.cpp): the
-// reciprocal square root to full double precision from a hardware estimate. Included once per
-// Highway target (the usual -inl.h toggle guard), inside HWY_NAMESPACE.
+// Per-target Highway helpers of the Stokeslet kernels (far_field.cpp, near_field.cpp,
+// polar_rule.cpp): the reciprocal square root to full double precision from a hardware estimate,
+// and the lane sums of the accumulators. Included once per Highway target (the usual -inl.h
+// toggle guard), inside HWY_NAMESPACE.
 #if defined(CAPSFLOW_STOKES_STOKESLET_SIMD_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef CAPSFLOW_STOKES_STOKESLET_SIMD_INL_H_
 #undef CAPSFLOW_STOKES_STOKESLET_SIMD_INL_H_
@@ -60,6 +61,14 @@ HWY_INLINE hn::Vec<D> rsqrt_f32(D d, hn::Vec<D> r2) {
   y = hn::Mul(y, hn::NegMulAdd(half_r2, hn::Mul(y, y), three_halves));
 #endif
   return hn::Mul(y, hn::NegMulAdd(half_r2, hn::Mul(y, y), three_halves));
+}
+
+// out[0..2] = the lane sums of three accumulators (Highway's fixed reduction order).
+template <class D>
+HWY_INLINE void StoreLaneSums(D d, hn::Vec<D> x, hn::Vec<D> y, hn::Vec<D> z, double* out) {
+  out[0] = hn::GetLane(hn::SumOfLanes(d, x));
+  out[1] = hn::GetLane(hn::SumOfLanes(d, y));
+  out[2] = hn::GetLane(hn::SumOfLanes(d, z));
 }
 
 }  // namespace capsflow::HWY_NAMESPACE

@@ -1,7 +1,9 @@
-// The near field's vectorised sums (stokes/near_field.hpp) against a plain double loop with exact
-// sqrt and division, at every instruction set Highway dispatches to: the blended point sum over
-// ranges of a point set, and the flat-piece sum that expands pieces into Radon's 7 points in the
-// vector unit. Points outside the ball and on the target itself must contribute nothing.
+// The near field's vectorised sums (stokes/near_field.hpp, stokes/polar_rule.hpp) against plain
+// scalar forms, at every instruction set Highway dispatches to: the blended point sum over ranges
+// of a point set, the flat-piece sum that expands pieces into Radon's 7 points in the vector unit
+// (against a loop with exact sqrt and division; points outside the ball and on the target itself
+// contribute nothing), and the polar rule of the singular elements (against the scalar blocks of
+// element_integrals.hpp, with rays inside and leaving the blending ball).
 #include "stokes/near_field.hpp"
 
 #include <gtest/gtest.h>
@@ -115,6 +117,30 @@ TEST(NearField, BlendedPointSumMatchesPlainLoopOverRangesAtEveryDispatchedInstru
     EXPECT_LT(relative_error(sum, ref), 1e-14) << hwy::TargetName(target);
   }
   hwy::DisableTargets(0);
+}
+
+TEST(NearField, PolarRuleMatchesScalarBlocksAtEveryDispatchedInstructionSet) {
+  const Vec3 a(0.1, -0.2, 0.3), b(1.3, 0.1, 0.2), c(0.4, 0.9, -0.1);
+  const Vec3 fa(1.0, -0.5, 0.2), fb(0.3, 0.8, -1.1), fc(-0.7, 0.4, 0.6);
+  const ElementQuadratureOptions options;
+  // rho = 0: no blending; 3: every ray from a inside the ball (closed-form moments); 1.225: the
+  // rays towards c (|c - a| = 1.21) inside, those towards b (1.24) leaving it (Gauss moments);
+  // 0.9: every ray leaving it.
+  for (const double rho : {0.0, 3.0, 1.225, 0.9}) {
+    const ElementBlocks blocks = stokeslet_element_singular(0, a, b, c, options, rho);
+    Vec3 ref = Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& f = k == 0 ? fa : k == 1 ? fb : fc;
+      const auto g = sym3_apply(blocks[k], f.x(), f.y(), f.z());
+      ref += Vec3(g[0], g[1], g[2]);
+    }
+    for (std::int64_t target : available_targets()) {
+      hwy::DisableTargets(target - 1);
+      const Vec3 u = stokeslet_element_apply_singular(0, a, b, c, fa, fb, fc, options, rho);
+      EXPECT_LT((u - ref).norm(), 1e-14 * ref.norm()) << hwy::TargetName(target) << ", rho " << rho;
+    }
+    hwy::DisableTargets(0);
+  }
 }
 
 }  // namespace
