@@ -22,7 +22,7 @@ from sample_mean import mean_and_error  # noqa: E402
 def ladder(levels, labels):
     """levels: [{realisation: analysis row}] coarse to fine. Returns the table as a dict."""
     common = sorted(set.intersection(*(set(rows) for rows in levels)))
-    if len(common) < 1:
+    if not common:
         raise ValueError("no realisation completed at every level")
     u = [[rows[k]["velocity"][2] for k in common] for rows in levels]
     out = {"realizations": common, "levels": [], "differences": []}

@@ -211,7 +211,8 @@ Vec3 polar_subtriangle_apply(const Vec3& p, const Vec3& q1, const Vec3& q2, cons
   const PolarSubtriangle tri{{d0.x(), d0.y(), d0.z()}, {e.x(), e.y(), e.z()},
                              {fp.x(), fp.y(), fp.z()}, {f1.x(), f1.y(), f1.z()},
                              {f2.x(), f2.y(), f2.z()}, area};
-  const std::array<double, 3> u = polar_subtriangle_sum(tri, v.data(), w.data(), count, inv_rho2);
+  const std::array<double, 3> u =
+      polar_subtriangle_sum(tri, v.data(), w.data(), count, inv_rho2, cached_gauss(5));
   return Vec3(u[0], u[1], u[2]);
 }
 

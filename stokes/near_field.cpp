@@ -17,9 +17,7 @@ namespace hn = hwy::HWY_NAMESPACE;
 template <class D, class V = hn::Vec<D>, class M>
 HWY_INLINE void AddBlendedStokeslets(D d, M inside, V rx, V ry, V rz, V r2, V s, V fx, V fy, V fz,
                                      V& ax, V& ay, V& az) {
-  const V one = hn::Set(d, 1.0);
-  const V t = hn::Sub(one, s);
-  const V psi = hn::Mul(hn::Mul(t, hn::Mul(t, t)), hn::MulAdd(hn::Set(d, 3.0), s, one));
+  const V psi = BlendWeightInside(d, s);
   const V inv_r = hn::IfThenElseZero(inside, rsqrt_f64(d, r2));
   const V a = hn::Mul(psi, inv_r);
   const V rf = hn::MulAdd(rz, fz, hn::MulAdd(ry, fy, hn::Mul(rx, fx)));

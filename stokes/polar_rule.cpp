@@ -6,13 +6,11 @@
 #include <hwy/highway.h>
 
 #include "stokes/stokeslet_simd-inl.h"
-#include "stokes/triangle_quadrature.hpp"
 
 HWY_BEFORE_NAMESPACE();
 namespace capsflow::HWY_NAMESPACE {
 namespace hn = hwy::HWY_NAMESPACE;
 
-// radial_nodes, radial_weights: the 5-point Gauss-Legendre rule on [0, 1].
 void PolarSubtriangleSum(const PolarSubtriangle& t, const double* v, const double* w, int count,
                          double inv_rho2, const double* radial_nodes, const double* radial_weights,
                          double* out) {
@@ -49,9 +47,8 @@ void PolarSubtriangleSum(const PolarSubtriangle& t, const double* v, const doubl
         V g0 = hn::Zero(d), g1 = hn::Zero(d);
         for (int q = 0; q < 5; ++q) {
           const V u = hn::Mul(u_max, hn::Set(d, radial_nodes[q]));
-          const V s = hn::Mul(hn::Mul(u, u), a);
-          const V r = hn::Max(hn::Sub(one, s), hn::Zero(d));
-          const V psi = hn::Mul(hn::Mul(hn::Mul(r, r), r), hn::MulAdd(hn::Set(d, 3.0), s, one));
+          // s = (u / u_max)^2 a u_max^2 <= node^2 < 1 on the outside lanes
+          const V psi = BlendWeightInside(d, hn::Mul(hn::Mul(u, u), a));
           const V wq = hn::Mul(hn::Mul(u_max, hn::Set(d, radial_weights[q])), psi);
           g0 = hn::MulAdd(hn::Sub(one, u), wq, g0);
           g1 = hn::MulAdd(u, wq, g1);
@@ -83,8 +80,8 @@ namespace capsflow {
 HWY_EXPORT(PolarSubtriangleSum);
 
 std::array<double, 3> polar_subtriangle_sum(const PolarSubtriangle& tri, const double* v,
-                                            const double* w, int count, double inv_rho2) {
-  static const GaussRule radial = gauss_legendre_unit(5);
+                                            const double* w, int count, double inv_rho2,
+                                            const GaussRule& radial) {
   std::array<double, 3> out{};
   HWY_DYNAMIC_DISPATCH(PolarSubtriangleSum)(tri, v, w, count, inv_rho2, radial.nodes.data(),
                                             radial.weights.data(), out.data());

@@ -10,6 +10,8 @@
 // Explicit SIMD through Highway, dispatched at run time like near_field.hpp.
 #include <array>
 
+#include "stokes/triangle_quadrature.hpp"
+
 namespace capsflow {
 
 struct PolarSubtriangle {
@@ -19,8 +21,10 @@ struct PolarSubtriangle {
 };
 
 // Angular nodes v_g in [0, 1] with weights w_g (count of each, at most 64); inv_rho2 = 1 / rho^2,
-// 0 for no blending.
+// 0 for no blending; radial: the 5-point Gauss-Legendre rule on [0, 1] for the rays that leave
+// the ball (exact there: psi is a polynomial of degree 8 in u).
 std::array<double, 3> polar_subtriangle_sum(const PolarSubtriangle& tri, const double* v,
-                                            const double* w, int count, double inv_rho2);
+                                            const double* w, int count, double inv_rho2,
+                                            const GaussRule& radial);
 
 }  // namespace capsflow

@@ -1,6 +1,6 @@
 // Per-target Highway helpers of the Stokeslet kernels (far_field.cpp, near_field.cpp,
 // polar_rule.cpp): the reciprocal square root to full double precision from a hardware estimate,
-// and the lane sums of the accumulators. Included once per Highway target (the usual -inl.h
+// the blending weight and the lane sums of the accumulators. Included once per Highway target (the usual -inl.h
 // toggle guard), inside HWY_NAMESPACE.
 #if defined(CAPSFLOW_STOKES_STOKESLET_SIMD_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef CAPSFLOW_STOKES_STOKESLET_SIMD_INL_H_
@@ -61,6 +61,15 @@ HWY_INLINE hn::Vec<D> rsqrt_f32(D d, hn::Vec<D> r2) {
   y = hn::Mul(y, hn::NegMulAdd(half_r2, hn::Mul(y, y), three_halves));
 #endif
   return hn::Mul(y, hn::NegMulAdd(half_r2, hn::Mul(y, y), three_halves));
+}
+
+// The blending weight psi = (1 - s)^3 (1 + 3 s) of element_integrals.hpp for s = r^2 / rho^2 < 1
+// (callers mask or avoid s >= 1, where psi is 0).
+template <class D>
+HWY_INLINE hn::Vec<D> BlendWeightInside(D d, hn::Vec<D> s) {
+  const hn::Vec<D> one = hn::Set(d, 1.0);
+  const hn::Vec<D> t = hn::Sub(one, s);
+  return hn::Mul(hn::Mul(t, hn::Mul(t, t)), hn::MulAdd(hn::Set(d, 3.0), s, one));
 }
 
 // out[0..2] = the lane sums of three accumulators (Highway's fixed reduction order).

@@ -14,9 +14,13 @@
 
 #include "mesh/icosphere.hpp"
 #include "stokes/single_layer.hpp"
+#include "tests/support/simd_targets.hpp"
 
 namespace capsflow {
 namespace {
+
+using testing::available_targets;
+using testing::force_target;
 
 struct Cloud {
   std::vector<double> x, y, z, wx, wy, wz;
@@ -79,17 +83,6 @@ double max_relative_error(const std::vector<Vec3>& u, const std::vector<Vec3>& r
   }
   return err / scale;
 }
-
-// Every x86 target this CPU supports and the binary was compiled for, best first.
-std::vector<std::int64_t> available_targets() {
-  std::vector<std::int64_t> targets;
-  for (std::int64_t bit = 1; bit != 0 && bit <= HWY_SCALAR; bit <<= 1)
-    if ((hwy::SupportedTargets() & bit) != 0 && (HWY_TARGETS & bit) != 0) targets.push_back(bit);
-  return targets;
-}
-
-// Disables every target better than `target`, so dispatch picks it; DisableTargets(0) restores.
-void force_target(std::int64_t target) { hwy::DisableTargets(target - 1); }
 
 // One source, targets at distances 1e-3 .. 1e3 in random directions: no summation, so the error
 // is the pair kernel's own, whose reciprocal square root is an estimate corrected by a truncated

@@ -15,9 +15,13 @@
 
 #include "stokes/element_integrals.hpp"
 #include "stokes/triangle_quadrature.hpp"
+#include "tests/support/simd_targets.hpp"
 
 namespace capsflow {
 namespace {
+
+using testing::available_targets;
+using testing::force_target;
 
 // psi G f summed the plain way (element_integrals.hpp's blend_weight, stokeslet.hpp).
 Vec3 reference_term(const Vec3& x, const Vec3& y, const Vec3& f, double inv_rho2) {
@@ -28,13 +32,6 @@ Vec3 reference_term(const Vec3& x, const Vec3& y, const Vec3& f, double inv_rho2
   if (psi == 0.0) return Vec3::Zero();
   const double d = std::sqrt(r2);
   return psi * (f / d + r * r.dot(f) / (d * d * d));
-}
-
-std::vector<std::int64_t> available_targets() {
-  std::vector<std::int64_t> targets;
-  for (std::int64_t bit = 1; bit != 0 && bit <= HWY_SCALAR; bit <<= 1)
-    if ((hwy::SupportedTargets() & bit) != 0 && (HWY_TARGETS & bit) != 0) targets.push_back(bit);
-  return targets;
 }
 
 double relative_error(const std::array<double, 3>& u, const Vec3& ref) {
@@ -85,7 +82,7 @@ TEST(NearField, FlatPieceSumMatchesPlainLoopAtEveryDispatchedInstructionSet) {
   const std::vector<std::int64_t> targets = available_targets();
   ASSERT_FALSE(targets.empty());
   for (std::int64_t target : targets) {
-    hwy::DisableTargets(target - 1);
+    force_target(target);
     const auto u = flat_piece_sum(pieces.values.data(), pieces.count, x.x(), x.y(), x.z(), inv_rho2);
     EXPECT_LT(relative_error(u, ref), 1e-14) << hwy::TargetName(target);
   }
@@ -112,7 +109,7 @@ TEST(NearField, BlendedPointSumMatchesPlainLoopOverRangesAtEveryDispatchedInstru
       ref += reference_term(x, Vec3(px[i], py[i], pz[i]), Vec3(fx[i], fy[i], fz[i]), inv_rho2);
   const BlendedPoints points{px.data(), py.data(), pz.data(), fx.data(), fy.data(), fz.data()};
   for (std::int64_t target : available_targets()) {
-    hwy::DisableTargets(target - 1);
+    force_target(target);
     const auto sum = blended_point_sum(points, ranges.data(), 3, x.x(), x.y(), x.z(), inv_rho2);
     EXPECT_LT(relative_error(sum, ref), 1e-14) << hwy::TargetName(target);
   }
@@ -135,7 +132,7 @@ TEST(NearField, PolarRuleMatchesScalarBlocksAtEveryDispatchedInstructionSet) {
       ref += Vec3(g[0], g[1], g[2]);
     }
     for (std::int64_t target : available_targets()) {
-      hwy::DisableTargets(target - 1);
+      force_target(target);
       const Vec3 u = stokeslet_element_apply_singular(0, a, b, c, fa, fb, fc, options, rho);
       EXPECT_LT((u - ref).norm(), 1e-14 * ref.norm()) << hwy::TargetName(target) << ", rho " << rho;
     }
