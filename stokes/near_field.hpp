@@ -50,6 +50,7 @@ class alignas(64) PointBuffer {  // one cache line per thread's buffer: no false
   static constexpr int kPad = 8;  // one vector of the widest target
   void clear() { size_ = 0; }
   int size() const { return size_; }
+  int capacity() const { return x_.empty() ? 0 : static_cast<int>(x_.size()) - kPad; }
   // Appends `count` points and returns where to write them (valid until the next append): one
   // capacity check per group of points, and the writes go through local pointers (a per-point
   // push reloaded the buffer's pointers after every store).
@@ -88,6 +89,10 @@ class alignas(64) PieceBuffer {  // one cache line per thread's buffer: no false
   static constexpr int kPieceValues = 18;
   void clear() { size_ = 0; }
   int size() const { return size_; }
+  int capacity() const { return static_cast<int>(values_.size() / kPieceValues); }
+  void reserve(int pieces) {
+    if (pieces > capacity()) values_.resize(static_cast<std::size_t>(pieces) * kPieceValues);
+  }
   const double* data() const { return values_.data(); }
   // Room for one more piece; valid until the next append.
   double* append() {

@@ -308,6 +308,21 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
 
 namespace {
 
+// The dynamic schedule hands a target to whichever thread is free, so each thread's scratch must
+// hold what the neediest target of the last call needed, not only what that thread saw: otherwise
+// a later call with the same surface still allocates when scheduled differently (seen on CI).
+template <class Workspace>
+void share_largest_capacity(Workspace& w) {
+  int points = 0, pieces = 0;
+  std::size_t runs = 0;
+  for (const PointBuffer& b : w.close_points) points = std::max(points, b.capacity());
+  for (const PieceBuffer& b : w.close_pieces) pieces = std::max(pieces, b.capacity());
+  for (const auto& list : w.removed_runs) runs = std::max(runs, list.runs.capacity());
+  for (PointBuffer& b : w.close_points) b.reserve(points);
+  for (PieceBuffer& b : w.close_pieces) b.reserve(pieces);
+  for (auto& list : w.removed_runs) list.runs.reserve(runs);
+}
+
 // Calls sink(e, blocks) for every element reaching into the blending ball around x, where
 // blocks[k] = (accurate integral of lambda_k psi G over e) - (its vertex-rule part,
 // A_e/3 psi(x - y_k) G(x - y_k), unless y_k == x exactly, which the far-field sum skips too).
@@ -494,6 +509,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     }
     velocity.col(t) = kInv8Pi * acc;
   }
+  share_largest_capacity(w);
 }
 
 void SingleLayerOperator::apply_self(const Eigen::Matrix3Xd& source_nodes,
