@@ -36,15 +36,19 @@ def ladder(levels, labels):
         out["differences"].append({"from": labels[i - 1], "to": labels[i], "mean": float(mean),
                                    "standard_error": float(error), "ratios": ratio})
     if len(u) >= 3:
-        d_coarse, d_fine = out["differences"][-2]["mean"], out["differences"][-1]["mean"]
-        if d_coarse * d_fine > 0 and abs(d_fine) < abs(d_coarse):
-            p = math.log2(d_coarse / d_fine)
-            out["observed_order"] = p
-            out["richardson_limit"] = out["levels"][-1]["mean"] + d_fine / (2.0 ** p - 1.0)
-        else:
-            out["observed_order"] = None  # not monotone: no asymptotic estimate
-            out["richardson_limit"] = None
+        out["observed_order"], out["richardson_limit"] = order_and_limit(
+            out["differences"][-2]["mean"], out["differences"][-1]["mean"], out["levels"][-1]["mean"])
     return out
+
+
+def order_and_limit(d_coarse, d_fine, u_fine):
+    """From the changes over the last two halvings of the element size: the observed order and
+    the Richardson limit, or (None, None) where they do not shrink monotonically (no asymptotic
+    estimate)."""
+    if d_coarse * d_fine > 0 and abs(d_fine) < abs(d_coarse):
+        p = math.log2(d_coarse / d_fine)
+        return p, u_fine + d_fine / (2.0 ** p - 1.0)
+    return None, None
 
 
 def main():
