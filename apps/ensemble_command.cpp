@@ -1,5 +1,6 @@
-// `capsflow ensemble CONFIG.toml --realizations N [--jobs J] [--out DIR] [--set ...]`: N
-// independent noise realisations on J threads (under mpirun, the ranks share them out).
+// `capsflow ensemble CONFIG.toml --realizations N [--first K] [--jobs J] [--out DIR] [--set ...]`:
+// N independent noise realisations K .. K + N - 1 on J threads (under mpirun, the ranks share them
+// out).
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -19,6 +20,7 @@ void register_ensemble_command(CLI::App& app) {
     std::string out = "capsflow-ensemble";
     std::vector<std::string> overrides;
     int realizations = 16;
+    long long first = 0;
     int jobs = 1;
     bool quiet = false;
   };
@@ -26,6 +28,8 @@ void register_ensemble_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("ensemble", "Run N independent realisations of one configuration (resumable)");
   cmd->add_option("config", args->config, "TOML configuration file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--realizations,-n", args->realizations, "Number of realisations")->check(CLI::Range(1, 100000))->capture_default_str();
+  cmd->add_option("--first", args->first, "Index of the first realisation (runs first .. first + N - 1)")
+      ->check(CLI::Range(0LL, 100000LL))->capture_default_str();
   cmd->add_option("--jobs,-j", args->jobs, "Realisations run at once on this machine")->check(CLI::Range(1, 1024))->capture_default_str();
   cmd->add_option("--out", args->out, "Ensemble folder")->capture_default_str();
   cmd->add_option("--set", args->overrides, "Override a key: section.key=value (repeatable)");
@@ -36,6 +40,7 @@ void register_ensemble_command(CLI::App& app) {
     EnsembleOptions options;
     options.out_dir = args->out;
     options.realizations = args->realizations;
+    options.first = static_cast<std::uint64_t>(args->first);
     options.jobs = args->jobs;
     options.rank = mpi.rank();
     options.ranks = mpi.size();

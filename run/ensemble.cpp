@@ -64,8 +64,8 @@ std::vector<RealizationOutcome> run_ensemble(const SimulationConfig& config, con
   if (options.jobs < 1) throw ConfigError("--jobs must be >= 1");
   fs::create_directories(options.out_dir);
   std::vector<std::uint64_t> mine;
-  for (int k = 0; k < options.realizations; ++k)
-    if (k % options.ranks == options.rank) mine.push_back(static_cast<std::uint64_t>(k));
+  for (int i = 0; i < options.realizations; ++i)
+    if (i % options.ranks == options.rank) mine.push_back(options.first + static_cast<std::uint64_t>(i));
 
   std::vector<RealizationOutcome> outcomes(mine.size());
   std::atomic<std::size_t> next{0};

@@ -1,7 +1,8 @@
 // The MPI rank split of run_ensemble without MPI: ranks r = 0, 1 of P = 2 run one after the other
 // into one folder give every realisation bitwise the trajectory of a single `jobs = 1` run, and each
 // rank runs exactly the realisations k with k % P == r (tests/run/mpi_ensemble_test.sh checks the
-// same under mpirun when CAPSFLOW_ENABLE_MPI is on).
+// same under mpirun when CAPSFLOW_ENABLE_MPI is on). A range that starts past 0 (--first) runs
+// only its own realisations, each bitwise as in the full ensemble.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -51,6 +52,20 @@ TEST(EnsembleRankShare, RanksRunTheirShareAndMatchOneProcessBitwise) {
     const std::string b = read_file(realization_directory(dir / "ranks", k) / "trajectory.csv");
     EXPECT_FALSE(a.empty());
     EXPECT_EQ(a, b) << "realisation " << k;
+  }
+  EnsembleOptions range = serial;
+  range.out_dir = dir / "range";
+  range.first = 1;
+  range.realizations = 2;
+  const auto outcomes = run_ensemble(config, range);
+  ASSERT_EQ(outcomes.size(), 2u);
+  EXPECT_EQ(outcomes[0].realization, 1u);
+  EXPECT_EQ(outcomes[1].realization, 2u);
+  EXPECT_FALSE(fs::exists(realization_directory(range.out_dir, 0)));
+  for (std::uint64_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(read_file(realization_directory(serial.out_dir, k) / "trajectory.csv"),
+              read_file(realization_directory(range.out_dir, k) / "trajectory.csv"))
+        << "realisation " << k;
   }
   fs::remove_all(dir);
 }
