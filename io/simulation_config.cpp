@@ -243,6 +243,7 @@ SimulationConfig read(const toml::table& root) {
         s.choice("sphere_geometry", c.solver.sphere_geometry, {"curved", "flat"});
     c.solver.remove_uniform_pressure =
         s.boolean("remove_uniform_pressure", c.solver.remove_uniform_pressure);
+    c.solver.force_density = s.choice("force_density", c.solver.force_density, {"lumped", "consistent"});
     s.reject_unknown();
   }
   {
@@ -323,7 +324,8 @@ std::string to_toml(const SimulationConfig& c) {
                              {"subdivision_ratio", c.solver.subdivision_ratio},
                              {"precision", c.solver.precision},
                              {"sphere_geometry", c.solver.sphere_geometry},
-                             {"remove_uniform_pressure", c.solver.remove_uniform_pressure}}},
+                             {"remove_uniform_pressure", c.solver.remove_uniform_pressure},
+                             {"force_density", c.solver.force_density}}},
       {"run", toml::table{{"seed", static_cast<std::int64_t>(c.run.seed)},
                           {"realization", static_cast<std::int64_t>(c.run.realization)},
                           {"initial_state", c.run.initial_state}}},

@@ -92,6 +92,9 @@ struct SolverConfig {
   std::string precision = "double";  // far-field pair arithmetic: "double" or "mixed" (float pairs)
   std::string sphere_geometry = "curved";  // rigid sphere's elements: "curved" (on the sphere) or "flat"
   bool remove_uniform_pressure = true;     // drop the density's uniform-pressure part (stokes/uniform_pressure.hpp)
+  // membrane force density for the single layer: "lumped" (F_i / A_i) or "consistent" (mass-matrix
+  // solve, mesh/consistent_density.hpp)
+  std::string force_density = "lumped";
 };
 
 struct RunConfig {

@@ -4,5 +4,6 @@ add_library(capsflow_mesh
   geometry.cpp
   mesh_quality.cpp
   topology.cpp
-  mesh_io.cpp)
+  mesh_io.cpp
+  consistent_density.cpp)
 target_link_libraries(capsflow_mesh PUBLIC capsflow_base capsflow_options)

@@ -79,7 +79,11 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
   add_density_load(b);
 
   nodal_area_ = nodal_areas(membrane_);
-  density_ = load_.array().rowwise() / nodal_area_.transpose().array();
+  if (setup_.consistent_density) {
+    consistent_density_.solve(membrane_, load_, nodal_area_, density_);
+  } else {
+    density_ = load_.array().rowwise() / nodal_area_.transpose().array();
+  }
   if (setup_.remove_uniform_pressure) {
     nodal_normal_integrals(membrane_, normal_integrals_);
     remove_uniform_pressure(normal_integrals_, nodal_area_, density_);

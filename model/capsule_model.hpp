@@ -17,6 +17,7 @@
 #include "forcing/background_flow.hpp"
 #include "membrane/membrane_mechanics.hpp"
 #include "membrane/tether_springs.hpp"
+#include "mesh/consistent_density.hpp"
 #include "model/capsule_state.hpp"
 #include "stokes/rigid_body.hpp"
 #include "stokes/single_layer.hpp"
@@ -42,6 +43,7 @@ struct CapsuleSetup {
   SingleLayerOptions single_layer;
   bool volume_correction = false;     // see CapsuleModel::correct_volume
   bool remove_uniform_pressure = true;   // stokes/uniform_pressure.hpp
+  bool consistent_density = false;       // f = M^-1 F (mesh/consistent_density.hpp) instead of F_i / A_i
 };
 
 // What one evaluation produced besides dy/dt, for diagnostics and output.
@@ -98,6 +100,7 @@ class CapsuleModel {
   SurfaceMesh membrane_;
   Eigen::Matrix3Xd load_, density_, velocity_, sphere_background_, scratch_, normal_integrals_;
   Eigen::VectorXd nodal_area_;
+  ConsistentDensity consistent_density_;
   CapsuleEvaluation last_;
 };
 

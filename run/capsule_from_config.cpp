@@ -58,6 +58,7 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
   }
   setup.volume_correction = config.solver.volume_correction;
   setup.remove_uniform_pressure = config.solver.remove_uniform_pressure;
+  setup.consistent_density = config.solver.force_density == "consistent";
   setup.single_layer.near_distance = config.solver.near_distance;
   setup.single_layer.quadrature.subdivision_ratio = config.solver.subdivision_ratio;
   setup.single_layer.precision = config.solver.precision == "mixed" ? FarFieldPrecision::mixed

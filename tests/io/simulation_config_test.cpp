@@ -35,9 +35,10 @@ TEST(SimulationConfig, ResolvedTomlRoundTrips) {
   SimulationConfig c = parse_simulation_config(
       "[capsule]\naspect_ratio = 2.5\naxis = \"x\"\n[forcing]\ntype = \"sinusoidal\"\n"
       "amplitude = [10, 0, 0]\n[time]\nintegrator = \"rk4\"\n[run]\nseed = 42\n"
-      "[solver]\nsubdivision_ratio = 0.75\nremove_uniform_pressure = true\n");
+      "[solver]\nsubdivision_ratio = 0.75\nremove_uniform_pressure = true\nforce_density = \"consistent\"\n");
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back.solver.subdivision_ratio, 0.75);
+  EXPECT_EQ(back.solver.force_density, "consistent");
   EXPECT_TRUE(back.solver.remove_uniform_pressure);
   EXPECT_EQ(to_toml(back), to_toml(c));
   EXPECT_EQ(back.capsule.axis, Axis::x);
@@ -72,6 +73,7 @@ TEST(SimulationConfig, OutOfRangeValuesNameKeyAndRange) {
                {"solver.sphere_geometry", "\"curved\", \"flat\""});
   expect_error("[solver]\nsubdivision_ratio = 0.25\n", {"solver.subdivision_ratio", "[0.5, 20]"});
   expect_error("[solver]\nremove_uniform_pressure = 1\n", {"solver.remove_uniform_pressure"});
+  expect_error("[solver]\nforce_density = \"exact\"\n", {"solver.force_density", "\"lumped\", \"consistent\""});
   expect_error("[time]\ndt = 0.01\n", {"time.dt", "forcing.tau"});
   expect_error("[output]\nfit_window = [50, 15]\n", {"output.fit_window", "start < end"});
   expect_error("[time]\ndt = \"small\"\n", {"time.dt", "must be a number"});

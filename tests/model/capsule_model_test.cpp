@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "io/simulation_config.hpp"
 #include "mesh/geometry.hpp"
@@ -94,6 +95,48 @@ TEST(CapsuleModel, RemovingTheUniformPressureChangesVelocitiesAtTheDiscretisatio
     }
     previous = c;
   }
+}
+
+// solver.force_density: both densities keep the discrete force balance exact (the mass-matrix
+// density integrates to the nodal forces), and the capsule's velocities converge at about second
+// order with either. Reference: level 5 of the same density, on a sheared capsule (axis x, sphere
+// offset). Measured relative errors of the membrane velocities at levels 2-4 (shared nodes):
+// lumped 8.3e-2, 3.1e-2, 8.1e-3; consistent 1.5e-1, 4.5e-2, 1.1e-2 (sphere U, Omega: lumped 4.5e-2,
+// 1.7e-2, 3.1e-3). The lumped density, the default, is the more accurate one here: the
+// consistent solve sharpens the bending force's node-to-node irregularity (docs/membrane.md).
+TEST(CapsuleModel, BothForceDensitiesKeepTheBalanceAndConvergeAtSecondOrder) {
+  auto evaluate = [](int level, const std::string& density, Eigen::Index& nodes) {
+    SimulationConfig config = parse_simulation_config(
+        "[mesh]\nmembrane_level = " + std::to_string(level) + "\nsphere_level = 2\n[capsule]\naxis = \"x\"\n" +
+        "[solver]\nforce_density = \"" + density + "\"\n");
+    CapsuleModel model(make_capsule_setup(config));
+    EXPECT_EQ(model.setup().consistent_density, density == "consistent");
+    Eigen::VectorXd y = model.initial_state();
+    auto x = model.layout().membrane(y);
+    x.row(1) += 0.1 * x.row(2);
+    nodes = model.layout().membrane_nodes();
+    model.layout().set_sphere_centre(y, Vec3(0.02, -0.01, -0.15));
+    Eigen::VectorXd dydt(y.size());
+    const Vec3 b(3.0, -2.0, 10.0);
+    model.evaluate(y, b, dydt);
+    const Vec3 expected = (model.reference_volume() - enclosed_volume(model.membrane_surface(y))) * b;
+    EXPECT_LT((model.last_evaluation().net_force_on_fluid - expected).norm(), 1e-11) << density << " level " << level;
+    return dydt;
+  };
+  std::vector<double> error[2];
+  const char* densities[2] = {"lumped", "consistent"};
+  for (int d = 0; d < 2; ++d) {
+    Eigen::Index fine_nodes = 0;
+    const Eigen::VectorXd reference = evaluate(5, densities[d], fine_nodes);
+    for (int level = 2; level <= 4; ++level) {
+      Eigen::Index n = 0;  // icosphere refinement keeps the coarse nodes first, at the same places
+      const Eigen::VectorXd v = evaluate(level, densities[d], n);
+      error[d].push_back((v.head(3 * n) - reference.head(3 * n)).norm() / reference.head(3 * n).norm());
+    }
+    const double order = std::log2(error[d][1] / error[d][2]);
+    EXPECT_GT(order, 1.7) << densities[d] << ": errors " << error[d][1] << " -> " << error[d][2];
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_LT(error[0][k], error[1][k]) << "level " << k + 2;
 }
 
 TEST(CapsuleModel, ReferenceStateWithoutLoadIsAtRest) {
