@@ -188,6 +188,7 @@ SimulationConfig read(const toml::table& root) {
     p.skalak_c = s.number("skalak_c", p.skalak_c, 0.0, 1e3, true);
     p.spontaneous_curvature = s.choice("spontaneous_curvature", p.spontaneous_curvature, {"reference", "zero"});
     p.spring_band = s.number("spring_band", p.spring_band, 0.0, 1.0);
+    p.spring_band_edge = s.choice("spring_band_edge", p.spring_band_edge, {"nodes", "clipped"});
     p.sphere = s.boolean("sphere", p.sphere);
     p.density_ratio = s.number("density_ratio", p.density_ratio, 1.0, 1e4, true);
     p.volume_ratio = s.number("volume_ratio", p.volume_ratio, 1.0, 1e6, true);
@@ -301,6 +302,7 @@ std::string to_toml(const SimulationConfig& c) {
                               {"skalak_c", c.capsule.skalak_c},
                               {"spontaneous_curvature", c.capsule.spontaneous_curvature},
                               {"spring_band", c.capsule.spring_band},
+                              {"spring_band_edge", c.capsule.spring_band_edge},
                               {"sphere", c.capsule.sphere},
                               {"density_ratio", c.capsule.density_ratio},
                               {"volume_ratio", c.capsule.volume_ratio}}},

@@ -4,5 +4,6 @@ add_library(capsflow_membrane
   helfrich_bending.cpp
   tether_springs.cpp
   membrane_mechanics.cpp
-  dual_areas.cpp)
+  dual_areas.cpp
+  band_weights.cpp)
 target_link_libraries(capsflow_membrane PUBLIC capsflow_mesh capsflow_options)

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "membrane/band_weights.hpp"
 #include "mesh/geometry.hpp"
 
 namespace capsflow {
@@ -19,14 +20,16 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
                                 std::to_string(params.band));
   if (!(sphere_radius > 0.0)) throw std::invalid_argument("sphere radius must be > 0");
   if (!(major_semi_axis > 0.0)) throw std::invalid_argument("major semi-axis must be > 0");
-  const Eigen::VectorXd areas = nodal_areas(reference);
   const int axis = static_cast<int>(major_axis);
   const double half_width = params.band * major_semi_axis;
+  const Eigen::VectorXd areas = params.clip_to_band
+                                    ? band_nodal_weights(reference, sphere_centre, major_axis, half_width)
+                                    : nodal_areas(reference);
   std::vector<Vec3> anchors;
   std::vector<double> rest, ks_area;
   for (Eigen::Index i = 0; i < reference.node_count(); ++i) {
     const Vec3 r = reference.nodes.col(i) - sphere_centre;
-    if (std::abs(r[axis]) > half_width) continue;
+    if (params.clip_to_band ? !(areas[i] > 0.0) : std::abs(r[axis]) > half_width) continue;
     const double dist = r.norm();
     if (!(dist > sphere_radius))
       throw std::invalid_argument("reference node " + std::to_string(i) +

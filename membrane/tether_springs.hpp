@@ -10,7 +10,8 @@
 //   F_sphere = -dE/dc = -sum F_i,   T_sphere = sum (p_i - c) x (-F_i)   (about the centre c),
 // T_sphere being minus the derivative of E with respect to an infinitesimal rotation of the sphere.
 // Attached nodes: the reference nodes whose coordinate along the major axis, measured from the
-// reference sphere centre, satisfies |xi| <= band * a1. Anchors: radial projection of each
+// reference sphere centre, satisfies |xi| <= band * a1 (or, with clip_to_band, every node whose
+// hat function reaches into the band, with A_i replaced by that part of it). Anchors: radial projection of each
 // reference node onto the reference sphere, b_i = a_r (X_i - c_ref) / |X_i - c_ref| (body frame =
 // reference frame, orientation identity), so l0_i = |X_i - c_ref| - a_r and the reference is
 // force-free.
@@ -24,6 +25,10 @@ namespace capsflow {
 struct TetherParameters {
   double stiffness;   // ks: force per area per length
   double band = 0.5;  // attach nodes with |xi| <= band * a1 along the major axis
+  // false: node i inside the band gets ks A_i (the rule above, MODEL.md); true: every node gets
+  // ks W_i, W_i its hat function's integral over the band (membrane/band_weights.hpp), so nodes
+  // just outside carry their share and the band's edge sits where it is at any refinement
+  bool clip_to_band = false;
 };
 
 class TetherSprings {

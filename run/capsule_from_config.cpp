@@ -46,7 +46,8 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
     SphereSetup sphere;
     sphere.level = config.mesh.sphere_level;
     sphere.radius = sphere_radius(c);
-    sphere.tethers = TetherParameters{c.spring_ratio / c.bond_number, c.spring_band};
+    sphere.tethers = TetherParameters{c.spring_ratio / c.bond_number, c.spring_band,
+                                      c.spring_band_edge == "clipped"};
     sphere.geometry = config.solver.sphere_geometry == "flat" ? SurfaceGeometry::flat
                                                               : SurfaceGeometry::sphere;
     const double clearance = setup.reference_membrane.nodes.colwise().norm().minCoeff() - sphere.radius;

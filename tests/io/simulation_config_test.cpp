@@ -39,6 +39,9 @@ TEST(SimulationConfig, ResolvedTomlRoundTrips) {
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back.solver.subdivision_ratio, 0.75);
   EXPECT_EQ(back.solver.force_density, "consistent");
+  EXPECT_EQ(parse_simulation_config(to_toml(parse_simulation_config("[capsule]\nspring_band_edge = \"clipped\"\n")))
+                .capsule.spring_band_edge,
+            "clipped");
   EXPECT_TRUE(back.solver.remove_uniform_pressure);
   EXPECT_EQ(to_toml(back), to_toml(c));
   EXPECT_EQ(back.capsule.axis, Axis::x);
@@ -73,6 +76,7 @@ TEST(SimulationConfig, OutOfRangeValuesNameKeyAndRange) {
                {"solver.sphere_geometry", "\"curved\", \"flat\""});
   expect_error("[solver]\nsubdivision_ratio = 0.25\n", {"solver.subdivision_ratio", "[0.5, 20]"});
   expect_error("[solver]\nremove_uniform_pressure = 1\n", {"solver.remove_uniform_pressure"});
+  expect_error("[capsule]\nspring_band_edge = \"soft\"\n", {"capsule.spring_band_edge", "\"nodes\", \"clipped\""});
   expect_error("[solver]\nforce_density = \"exact\"\n", {"solver.force_density", "\"lumped\", \"consistent\""});
   expect_error("[time]\ndt = 0.01\n", {"time.dt", "forcing.tau"});
   expect_error("[output]\nfit_window = [50, 15]\n", {"output.fit_window", "start < end"});

@@ -3,5 +3,5 @@ capsflow_add_test(membrane_unit_tests LABEL unit
           tether_springs_test.cpp membrane_mechanics_test.cpp
   LIBS capsflow_membrane)
 capsflow_add_test(membrane_verification_tests LABEL verification
-  SOURCES laplace_law_test.cpp bending_convergence_test.cpp
+  SOURCES laplace_law_test.cpp bending_convergence_test.cpp band_weights_test.cpp
   LIBS capsflow_membrane)

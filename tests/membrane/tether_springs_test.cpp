@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "membrane/band_weights.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
 #include "tests/membrane/membrane_test_support.hpp"
@@ -41,6 +42,25 @@ TEST(TetherSprings, BandAnchorsAndRestLengthsFollowTheReference) {
     EXPECT_NEAR(s.springs.stiffness_times_area()[jj], 100.0 * area[i], 1e-12);
   }
   EXPECT_NEAR(s.springs.energy(s.ref.nodes, s.centre, Eigen::Quaterniond::Identity()), 0.0, 1e-28);
+}
+
+// capsule.spring_band_edge = "clipped": every node whose hat function reaches into the band is
+// attached with ks times its part of the band (membrane/band_weights.hpp), nodes just outside
+// included, and the total stiffness is ks times the band's area.
+TEST(TetherSprings, ClippedBandWeighsEachNodeByItsPartOfTheBand) {
+  const TetheredCapsule s;
+  const TetherSprings clipped{s.ref, s.centre, s.radius, Axis::z, s.axes.major, {100.0, 0.5, true}};
+  const Eigen::VectorXd weights = band_nodal_weights(s.ref, s.centre, Axis::z, 0.5 * s.axes.major);
+  int outside = 0;
+  for (std::size_t j = 0; j < clipped.attached_nodes().size(); ++j) {
+    const int i = clipped.attached_nodes()[j];
+    EXPECT_NEAR(clipped.stiffness_times_area()[static_cast<Eigen::Index>(j)], 100.0 * weights[i], 1e-12);
+    outside += std::abs(s.ref.nodes(2, i) - s.centre.z()) > 0.5 * s.axes.major;
+  }
+  EXPECT_GT(outside, 0);
+  EXPECT_GT(clipped.attached_nodes().size(), s.springs.attached_nodes().size());
+  EXPECT_NEAR(clipped.stiffness_times_area().sum(), 100.0 * weights.sum(), 1e-10);
+  EXPECT_NEAR(clipped.energy(s.ref.nodes, s.centre, Eigen::Quaterniond::Identity()), 0.0, 1e-28);
 }
 
 // Node forces against -dE/dx, sphere force against -dE/dc and sphere torque against minus the
