@@ -189,6 +189,11 @@ SimulationConfig read(const toml::table& root) {
     p.spontaneous_curvature = s.choice("spontaneous_curvature", p.spontaneous_curvature, {"reference", "zero"});
     p.spring_band = s.number("spring_band", p.spring_band, 0.0, 1.0);
     p.spring_band_edge = s.choice("spring_band_edge", p.spring_band_edge, {"nodes", "clipped"});
+    p.spring_band_taper = s.number("spring_band_taper", p.spring_band_taper, 0.0, 2.0);
+    if (p.spring_band_taper > 2.0 * p.spring_band)
+      s.fail("spring_band_taper", "must be <= 2 capsule.spring_band = " + std::to_string(2.0 * p.spring_band));
+    if (p.spring_band_taper > 0.0 && p.spring_band_edge == "clipped")
+      s.fail("spring_band_taper", "> 0 needs capsule.spring_band_edge = \"nodes\"");
     p.sphere = s.boolean("sphere", p.sphere);
     p.density_ratio = s.number("density_ratio", p.density_ratio, 1.0, 1e4, true);
     p.volume_ratio = s.number("volume_ratio", p.volume_ratio, 1.0, 1e6, true);
@@ -303,6 +308,7 @@ std::string to_toml(const SimulationConfig& c) {
                               {"spontaneous_curvature", c.capsule.spontaneous_curvature},
                               {"spring_band", c.capsule.spring_band},
                               {"spring_band_edge", c.capsule.spring_band_edge},
+                              {"spring_band_taper", c.capsule.spring_band_taper},
                               {"sphere", c.capsule.sphere},
                               {"density_ratio", c.capsule.density_ratio},
                               {"volume_ratio", c.capsule.volume_ratio}}},

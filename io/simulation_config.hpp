@@ -7,8 +7,8 @@
 // TOML layout (section.key), dimensionless as in MODEL.md §1:
 //   [mesh]     membrane_level, sphere_level, membrane_file
 //   [capsule]  aspect_ratio, axis, bond_number, bending_ratio, spring_ratio, law, skalak_c,
-//              spontaneous_curvature, spring_band, spring_band_edge, sphere, density_ratio,
-//              volume_ratio
+//              spontaneous_curvature, spring_band, spring_band_edge, spring_band_taper,
+//              sphere, density_ratio, volume_ratio
 //   [forcing]  type, amplitude, tau, period, gravity
 //   [flow]     type, rate
 //   [time]     dt, t_end, integrator
@@ -49,6 +49,7 @@ struct CapsuleConfig {
   // "nodes": a node inside the band carries its whole nodal area (MODEL.md); "clipped": each node
   // the part of its hat function inside the band (membrane/band_weights.hpp)
   std::string spring_band_edge = "nodes";
+  double spring_band_taper = 0.0;  // width of a cosine ramp across the band's edge, in a1, [0, 2 band]
   bool sphere = true;             // include the rigid sphere (false: plain capsule)
   double density_ratio = 20.0;    // rho_r / rho_c, (1, 1e4]
   double volume_ratio = 64.0;     // V / V_r, (1, 1e6]

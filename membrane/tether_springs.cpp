@@ -1,6 +1,7 @@
 #include "membrane/tether_springs.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -18,6 +19,11 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
   if (!(std::isfinite(params.band) && params.band >= 0.0))
     throw std::invalid_argument("spring band must be finite and >= 0, got " +
                                 std::to_string(params.band));
+  if (!(std::isfinite(params.taper) && params.taper >= 0.0 && params.taper <= 2.0 * params.band))
+    throw std::invalid_argument("spring band taper must be in [0, 2 band] = [0, " + std::to_string(2.0 * params.band) +
+                                "], got " + std::to_string(params.taper));
+  if (params.taper > 0.0 && params.clip_to_band)
+    throw std::invalid_argument("a tapered spring band takes the node rule, not the clipped edge");
   if (!(sphere_radius > 0.0)) throw std::invalid_argument("sphere radius must be > 0");
   if (!(major_semi_axis > 0.0)) throw std::invalid_argument("major semi-axis must be > 0");
   const int axis = static_cast<int>(major_axis);
@@ -25,11 +31,21 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
   const Eigen::VectorXd areas = params.clip_to_band
                                     ? band_nodal_weights(reference, sphere_centre, major_axis, half_width)
                                     : nodal_areas(reference);
+  const double ramp_start = (params.band - 0.5 * params.taper) * major_semi_axis;
+  const double ramp_width = params.taper * major_semi_axis;
+  // s(|xi|) of TetherParameters::taper; the plain band's step without it
+  const auto band_profile = [&](double xi) {
+    if (ramp_width == 0.0) return xi <= half_width ? 1.0 : 0.0;
+    if (xi <= ramp_start) return 1.0;
+    if (xi >= ramp_start + ramp_width) return 0.0;
+    return 0.5 * (1.0 + std::cos(std::numbers::pi * (xi - ramp_start) / ramp_width));
+  };
   std::vector<Vec3> anchors;
   std::vector<double> rest, ks_area;
   for (Eigen::Index i = 0; i < reference.node_count(); ++i) {
     const Vec3 r = reference.nodes.col(i) - sphere_centre;
-    if (params.clip_to_band ? !(areas[i] > 0.0) : std::abs(r[axis]) > half_width) continue;
+    const double profile = params.clip_to_band ? 1.0 : band_profile(std::abs(r[axis]));
+    if (params.clip_to_band ? !(areas[i] > 0.0) : !(profile > 0.0)) continue;
     const double dist = r.norm();
     if (!(dist > sphere_radius))
       throw std::invalid_argument("reference node " + std::to_string(i) +
@@ -37,7 +53,7 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
     nodes_.push_back(static_cast<int>(i));
     anchors.push_back(sphere_radius / dist * r);
     rest.push_back(dist - sphere_radius);
-    ks_area.push_back(params.stiffness * areas[i]);
+    ks_area.push_back(params.stiffness * profile * areas[i]);
   }
   const auto count = static_cast<Eigen::Index>(nodes_.size());
   anchors_.resize(3, count);

@@ -29,6 +29,12 @@ struct TetherParameters {
   // ks W_i, W_i its hat function's integral over the band (membrane/band_weights.hpp), so nodes
   // just outside carry their share and the band's edge sits where it is at any refinement
   bool clip_to_band = false;
+  // > 0: the stiffness falls smoothly across the edge instead of stepping, ks A_i s(|xi|) with
+  // s = 1 for |xi| <= (band - taper/2) a1, 0 for |xi| >= (band + taper/2) a1 and a cosine ramp
+  // between (a smooth load the mesh resolves once h << taper a1; the step is a load
+  // discontinuity, whose response converges slowly: docs/reproduction.md, stop 21). Needs
+  // taper <= 2 band and clip_to_band false.
+  double taper = 0.0;
 };
 
 class TetherSprings {

@@ -47,7 +47,7 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
     sphere.level = config.mesh.sphere_level;
     sphere.radius = sphere_radius(c);
     sphere.tethers = TetherParameters{c.spring_ratio / c.bond_number, c.spring_band,
-                                      c.spring_band_edge == "clipped"};
+                                      c.spring_band_edge == "clipped", c.spring_band_taper};
     sphere.geometry = config.solver.sphere_geometry == "flat" ? SurfaceGeometry::flat
                                                               : SurfaceGeometry::sphere;
     const double clearance = setup.reference_membrane.nodes.colwise().norm().minCoeff() - sphere.radius;

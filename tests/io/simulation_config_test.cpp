@@ -76,6 +76,8 @@ TEST(SimulationConfig, OutOfRangeValuesNameKeyAndRange) {
                {"solver.sphere_geometry", "\"curved\", \"flat\""});
   expect_error("[solver]\nsubdivision_ratio = 0.25\n", {"solver.subdivision_ratio", "[0.5, 20]"});
   expect_error("[solver]\nremove_uniform_pressure = 1\n", {"solver.remove_uniform_pressure"});
+  expect_error("[capsule]\nspring_band = 0.2\nspring_band_taper = 0.5\n", {"capsule.spring_band_taper", "<= 2 capsule.spring_band"});
+  expect_error("[capsule]\nspring_band_taper = 0.5\nspring_band_edge = \"clipped\"\n", {"capsule.spring_band_taper", "spring_band_edge"});
   expect_error("[capsule]\nspring_band_edge = \"soft\"\n", {"capsule.spring_band_edge", "\"nodes\", \"clipped\""});
   expect_error("[solver]\nforce_density = \"exact\"\n", {"solver.force_density", "\"lumped\", \"consistent\""});
   expect_error("[time]\ndt = 0.01\n", {"time.dt", "forcing.tau"});

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <iostream>
+#include <numbers>
 #include <stdexcept>
 
 #include "membrane/band_weights.hpp"
@@ -61,6 +63,28 @@ TEST(TetherSprings, ClippedBandWeighsEachNodeByItsPartOfTheBand) {
   EXPECT_GT(clipped.attached_nodes().size(), s.springs.attached_nodes().size());
   EXPECT_NEAR(clipped.stiffness_times_area().sum(), 100.0 * weights.sum(), 1e-10);
   EXPECT_NEAR(clipped.energy(s.ref.nodes, s.centre, Eigen::Quaterniond::Identity()), 0.0, 1e-28);
+}
+
+// capsule.spring_band_taper: ks A_i s(|xi|), s the cosine ramp across the edge; nodes past the
+// ramp carry nothing, nodes inside its start carry their whole area, and a taper wider than twice
+// the band or combined with the clipped edge is refused.
+TEST(TetherSprings, TaperedBandRampsTheStiffnessAcrossTheEdge) {
+  const TetheredCapsule s;
+  const double a1 = s.axes.major;
+  const TetherSprings tapered{s.ref, s.centre, s.radius, Axis::z, a1, {100.0, 0.5, false, 0.4}};
+  const Eigen::VectorXd area = nodal_areas(s.ref);
+  int ramp = 0;
+  for (std::size_t j = 0; j < tapered.attached_nodes().size(); ++j) {
+    const int i = tapered.attached_nodes()[j];
+    const double xi = std::abs(s.ref.nodes(2, i) - s.centre.z()) / a1;
+    const double expected = xi <= 0.3 ? 1.0 : 0.5 * (1.0 + std::cos(std::numbers::pi * (xi - 0.3) / 0.4));
+    EXPECT_LT(xi, 0.7);
+    EXPECT_NEAR(tapered.stiffness_times_area()[static_cast<Eigen::Index>(j)], 100.0 * expected * area[i], 1e-12);
+    ramp += xi > 0.3;
+  }
+  EXPECT_GT(ramp, 10);
+  EXPECT_THROW((TetherSprings{s.ref, s.centre, s.radius, Axis::z, a1, {100.0, 0.5, false, 1.1}}), std::invalid_argument);
+  EXPECT_THROW((TetherSprings{s.ref, s.centre, s.radius, Axis::z, a1, {100.0, 0.5, true, 0.2}}), std::invalid_argument);
 }
 
 // Node forces against -dE/dx, sphere force against -dE/dc and sphere torque against minus the
