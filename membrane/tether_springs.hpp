@@ -31,9 +31,9 @@ struct TetherParameters {
   bool clip_to_band = false;
   // > 0: the stiffness falls smoothly across the edge instead of stepping, ks A_i s(|xi|) with
   // s = 1 for |xi| <= (band - taper/2) a1, 0 for |xi| >= (band + taper/2) a1 and a cosine ramp
-  // between (a smooth load the mesh resolves once h << taper a1; the step is a load
-  // discontinuity, whose response converges slowly: docs/reproduction.md, stop 21). Needs
-  // taper <= 2 band and clip_to_band false.
+  // between: a load the mesh resolves once h << taper a1, where the step is a discontinuity. (It
+  // was the suspect for the migration's slow mesh convergence and is not: docs/reproduction.md,
+  // stop 21.) Needs taper <= 2 band and clip_to_band false.
   double taper = 0.0;
 };
 
