@@ -28,24 +28,26 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
   if (!(major_semi_axis > 0.0)) throw std::invalid_argument("major semi-axis must be > 0");
   const int axis = static_cast<int>(major_axis);
   const double half_width = params.band * major_semi_axis;
-  const Eigen::VectorXd areas = params.clip_to_band
-                                    ? band_nodal_weights(reference, sphere_centre, major_axis, half_width)
-                                    : nodal_areas(reference);
-  const double ramp_start = (params.band - 0.5 * params.taper) * major_semi_axis;
-  const double ramp_width = params.taper * major_semi_axis;
-  // s(|xi|) of TetherParameters::taper; the plain band's step without it
-  const auto band_profile = [&](double xi) {
-    if (ramp_width == 0.0) return xi <= half_width ? 1.0 : 0.0;
-    if (xi <= ramp_start) return 1.0;
-    if (xi >= ramp_start + ramp_width) return 0.0;
-    return 0.5 * (1.0 + std::cos(std::numbers::pi * (xi - ramp_start) / ramp_width));
-  };
+  // Each node's share of the band's area: its hat function's integral over the band (clipped), or
+  // its nodal area times the band's profile s(|xi|), a step or the cosine ramp of `taper`.
+  Eigen::VectorXd weights;
+  if (params.clip_to_band) {
+    weights = band_nodal_weights(reference, sphere_centre, major_axis, half_width);
+  } else {
+    const double ramp_start = (params.band - 0.5 * params.taper) * major_semi_axis;
+    const double ramp_width = params.taper * major_semi_axis;
+    weights = nodal_areas(reference);
+    for (Eigen::Index i = 0; i < reference.node_count(); ++i) {
+      const double xi = std::abs(reference.nodes(axis, i) - sphere_centre[axis]);
+      const double ramp = ramp_width > 0.0 ? (xi - ramp_start) / ramp_width : (xi > half_width ? 1.0 : 0.0);
+      weights[i] *= ramp <= 0.0 ? 1.0 : ramp >= 1.0 ? 0.0 : 0.5 * (1.0 + std::cos(std::numbers::pi * ramp));
+    }
+  }
   std::vector<Vec3> anchors;
   std::vector<double> rest, ks_area;
   for (Eigen::Index i = 0; i < reference.node_count(); ++i) {
+    if (!(weights[i] > 0.0)) continue;
     const Vec3 r = reference.nodes.col(i) - sphere_centre;
-    const double profile = params.clip_to_band ? 1.0 : band_profile(std::abs(r[axis]));
-    if (params.clip_to_band ? !(areas[i] > 0.0) : !(profile > 0.0)) continue;
     const double dist = r.norm();
     if (!(dist > sphere_radius))
       throw std::invalid_argument("reference node " + std::to_string(i) +
@@ -53,7 +55,7 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
     nodes_.push_back(static_cast<int>(i));
     anchors.push_back(sphere_radius / dist * r);
     rest.push_back(dist - sphere_radius);
-    ks_area.push_back(params.stiffness * profile * areas[i]);
+    ks_area.push_back(params.stiffness * weights[i]);
   }
   const auto count = static_cast<Eigen::Index>(nodes_.size());
   anchors_.resize(3, count);

@@ -14,8 +14,8 @@
 //
 // Solver: conjugate gradients preconditioned by the lumped matrix, matrix-free over the triangles.
 // The lumped-preconditioned P1 mass matrix has its spectrum in [1/4, 1] on any triangulation (the
-// element matrix A/12 (I + 1 1^T) against A/3 I), so CG needs a mesh-independent ~30 iterations
-// for round-off, started from the lumped density. Buffers are kept: no allocation after the
+// element matrix A/12 (I + 1 1^T) against A/3 I), so CG needs a mesh-independent number of
+// iterations for round-off (19-22 at levels 2-6), started from the lumped density. Buffers are kept: no allocation after the
 // first call of a given size.
 #include "mesh/surface_mesh.hpp"
 
