@@ -6,5 +6,6 @@ namespace capsflow {
 
 const char* release_version() { return kVersion; }
 const char* git_revision() { return kGitSha; }
+std::string code_version() { return std::string(kVersion) + "+" + kGitSha; }
 
 }  // namespace capsflow

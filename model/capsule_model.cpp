@@ -116,6 +116,41 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
   last_.net_force_on_fluid = net_force;
 }
 
+double CapsuleModel::potential_energy(const Eigen::VectorXd& y, const Eigen::Vector3d& b,
+                                      PotentialGradient& gradient) const {
+  const Eigen::Matrix3Xd x = layout_.membrane(y);
+  const Vec3 sphere_centre = layout_.sphere_centre(y);
+  Eigen::Matrix3Xd& g = gradient.nodes;
+  double energy = mechanics_.energy(x);
+  gradient.sphere_centre.setZero();
+  gradient.sphere_rotation.setZero();
+  if (springs_) {
+    const Eigen::Quaterniond orientation = layout_.orientation(y);
+    Vec3 spring_force, spring_torque;
+    mechanics_.forces(x, *springs_, sphere_centre, orientation, g, spring_force, spring_torque);
+    energy += springs_->energy(x, sphere_centre, orientation) - reference_volume_ * b.dot(sphere_centre);
+    gradient.sphere_centre = -spring_force - reference_volume_ * b;
+    gradient.sphere_rotation = -spring_torque;
+  } else {
+    mechanics_.forces(x, g);
+  }
+  g = -g;
+  // b.int_V x dV = int_V (b.x) dV: per triangle the signed tetrahedron from the origin, volume
+  // v = x0.(x1 x x2)/6 and centroid (x0+x1+x2)/4; its shape derivative at node i is
+  // int (b.x) n phi_i dS (the density load of add_density_load, taken about the origin).
+  for (Eigen::Index k = 0; k < membrane_.triangle_count(); ++k) {
+    const int i0 = membrane_.triangles(0, k), i1 = membrane_.triangles(1, k), i2 = membrane_.triangles(2, k);
+    const Vec3 x0 = x.col(i0), x1 = x.col(i1), x2 = x.col(i2);
+    energy += x0.dot(x1.cross(x2)) / 6.0 * b.dot(x0 + x1 + x2) / 4.0;
+    const Vec3 area_vector = 0.5 * (x1 - x0).cross(x2 - x0);
+    const double g0 = b.dot(x0), g1 = b.dot(x1), g2 = b.dot(x2), sum = g0 + g1 + g2;
+    g.col(i0) += area_vector * ((g0 + sum) / 12.0);
+    g.col(i1) += area_vector * ((g1 + sum) / 12.0);
+    g.col(i2) += area_vector * ((g2 + sum) / 12.0);
+  }
+  return energy;
+}
+
 void CapsuleModel::correct_volume(Eigen::VectorXd& y) {
   if (!setup_.volume_correction) return;
   membrane_.nodes = layout_.membrane(y);

@@ -55,6 +55,14 @@ struct CapsuleEvaluation {
   Eigen::Vector3d net_force_on_fluid = Eigen::Vector3d::Zero();
 };
 
+// The potential energy of a state and its gradient (CapsuleModel::potential_energy).
+struct PotentialGradient {
+  Eigen::Matrix3Xd nodes;                        // dU/dx_i, 3 x N
+  Eigen::Vector3d sphere_centre = Eigen::Vector3d::Zero();    // dU/dx_r
+  Eigen::Vector3d sphere_rotation = Eigen::Vector3d::Zero();  // dU/dphi, phi a rotation of the
+                                                              // sphere about its centre (= -torque)
+};
+
 class CapsuleModel {
  public:
   explicit CapsuleModel(CapsuleSetup setup);
@@ -65,6 +73,15 @@ class CapsuleModel {
   // dy/dt for state y under body acceleration b. Not thread-safe (scratch buffers, sphere cache).
   void evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, Eigen::VectorXd& dydt);
   const CapsuleEvaluation& last_evaluation() const { return last_; }
+
+  // The capsule's potential energy under a steady body acceleration b, whose minima over states of
+  // volume V0 are its static equilibria (the states where evaluate() gives zero velocity):
+  //   U = E_membrane (in-plane + bending) + E_springs - V0 b.x_r + b.int_V x dV,
+  // the last two terms the potentials of the sphere's excess weight V0 b and of the light inner
+  // fluid. -dU/dx_i is the load evaluate() assembles, up to a uniform pressure (its density load is
+  // taken about r_c, a term whose nodal values sum to zero and which the volume constraint absorbs).
+  // Fills gradient (resized); a plain capsule has zero sphere parts.
+  double potential_energy(const Eigen::VectorXd& y, const Eigen::Vector3d& b, PotentialGradient& gradient) const;
 
   // Optional volume correction (solver.volume_correction), applied after each full step: the
   // single layer conserves volume only up to discretisation error, so the membrane is scaled about

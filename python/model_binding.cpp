@@ -200,7 +200,31 @@ Built from a Config (capsflow.CapsuleModel(config)); evaluate releases the GIL.)
           py::arg("y"), "The membrane of the state as a SurfaceMesh.")
       .def(
           "sphere_surface", [](const Model& w, const py::object& y) { return w.model.sphere_surface(w.state_from(y)); },
-          py::arg("y"), "The sphere surface at the state's centre (empty without a sphere).");
+          py::arg("y"), "The sphere surface at the state's centre (empty without a sphere).")
+      .def(
+          "potential_energy",
+          [](Model& w, const py::object& y, const py::object& b) {
+            const Eigen::VectorXd state = w.state_from(y);
+            const Eigen::Vector3d acc = to_vec3(b, "b");
+            PotentialGradient g;
+            double energy = 0.0;
+            {
+              py::gil_scoped_release release;
+              std::lock_guard lock(w.mutex);
+              energy = w.model.potential_energy(state, acc, g);
+            }
+            py::dict gradient;
+            gradient["nodes"] = to_numpy(std::move(g.nodes));
+            gradient["sphere_centre"] = to_numpy(g.sphere_centre);
+            gradient["sphere_rotation"] = to_numpy(g.sphere_rotation);
+            return py::make_tuple(energy, gradient);
+          },
+          py::arg("y"), py::arg("b") = py::make_tuple(0.0, 0.0, -1.0),
+          R"doc((U, gradient) for the state y under a steady body acceleration b (default: gravity alone):
+U = membrane (in-plane + bending) + springs - V0 b.x_r + b.int_V x dV, whose minima over states of
+volume V0 are the capsule's rest states (model/capsule_model.hpp). gradient: dict with "nodes"
+(3, N) = dU/dx, "sphere_centre" (3,) = dU/dx_r and "sphere_rotation" (3,) = dU/dphi for a rotation
+phi of the sphere about its centre, q -> exp(phi) q (minus the springs' torque).)doc");
 
   py::class_<Integrator>(m, "RungeKutta", R"doc(
 Explicit Runge-Kutta for dy/dt = f(y, t) with fixed dt (time/runge_kutta.hpp): "rk2" = Heun

@@ -19,7 +19,7 @@ void bind_errors(pybind::module_& m) {
 PYBIND11_MODULE(_capsflow, m) {
   namespace cp = capsflow::python;
   m.doc() = "capsflow C++ core (BEM Stokes flow + FEM membrane), see help(capsflow).";
-  m.attr("__version__") = std::string(capsflow::release_version()) + "+" + capsflow::git_revision();
+  m.attr("__version__") = capsflow::code_version();
   cp::bind_errors(m);
   cp::bind_mesh(m);
   cp::bind_stokes(m);

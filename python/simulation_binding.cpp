@@ -8,7 +8,9 @@
 #include <cmath>
 #include <optional>
 
+#include "base/code_version.hpp"
 #include "forcing/body_acceleration.hpp"
+#include "io/checkpoint.hpp"
 #include "mesh/geometry.hpp"
 #include "python/bindings.hpp"
 #include "python/model_objects.hpp"
@@ -113,6 +115,20 @@ struct Simulation : Serialised {
 }  // namespace
 
 void bind_simulation(py::module_& m) {
+  m.def(
+      "write_initial_state",
+      [](const std::filesystem::path& path, const SimulationConfig& config, const py::object& y) {
+        const Eigen::Index nodes = make_capsule_setup(config).reference_membrane.node_count();
+        Checkpoint c;
+        c.state = to_vector(y, "state", 3 * nodes + 7);
+        c.config_toml = to_toml(config);
+        c.code_version = code_version();
+        write_checkpoint(path, c);
+      },
+      py::arg("path"), py::arg("config"), py::arg("y"),
+      R"doc(Write the state y of the capsule of config as a file for run.initial_state (a checkpoint at
+step 0, written atomically). Runs accept it when their [mesh] and [capsule] sections equal config's.)doc");
+
   m.def(
       "_run",
       [](const SimulationConfig& config, const std::filesystem::path& out_dir, const py::object& callback,

@@ -40,8 +40,6 @@ const std::vector<std::string> kTrajectoryColumns{
     "step", "t", "xc", "yc", "zc", "xr", "yr", "zr", "volume", "area", "taylor", "max_tension",
     "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z"};
 
-std::string code_version() { return std::string(release_version()) + "+" + git_revision(); }
-
 void prepare_directory(const RunOptions& options) {
   const fs::path& dir = options.out_dir;
   if (options.resume) {

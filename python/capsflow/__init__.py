@@ -13,6 +13,7 @@ Overview (help(capsflow.X) for each):
   Stokes      SingleLayerOperator, RigidBody, rigid_capsule_velocity
   membrane    MembraneMechanics, TetherSprings, strain_energy
   system      Config, CapsuleModel, BodyAcceleration, RungeKutta, noise_lambda
+  rest states rest_state (scipy L-BFGS on CapsuleModel.potential_energy), write_initial_state
   running     run, run_ensemble, run_sweep, Simulation
   results     read_run, read_trajectory, read_snapshot
   analysis    analyze_run, analyze_ensemble, analyze_sweep, folder_kind, fit_line,
@@ -41,6 +42,8 @@ from ._capsflow import (
     SurfaceMesh,
     read_trajectory,
 )
+
+from .rest_state import rest_state  # noqa: E402,F401
 
 __version__ = _capsflow.__version__
 

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""The settled capsule in seconds: the rest state of a configuration's capsule under gravity, by
+minimising its potential energy (capsflow.rest_state, python/capsflow/rest_state.py), written as a
+file for run.initial_state. Prints the energy, the sphere's offset from the volume centre (its sag),
+the sphere's rotation, the relative force residual and, with --check, the largest velocity that
+the dynamics gives at the state (zero at a rest state, up to the residual).
+
+Usage: PYTHONPATH=build/python scripts/rest_state.py CONFIG.toml --out STATE.h5 [--set key=value ...]
+           [--free [--twist DEG]] [--tolerance TOL] [--check] [--json]
+Default: the symmetric (untwisted) rest state. --free lets the sphere turn, starting it turned by
+--twist degrees (default 2) about the capsule's axis."""
+import argparse
+import json
+import sys
+
+import numpy as np
+
+import capsflow
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("config")
+    parser.add_argument("--out", required=True, help="file for run.initial_state (.h5)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides")
+    parser.add_argument("--free", action="store_true", help="let the sphere turn (no mirror symmetry)")
+    parser.add_argument("--twist", type=float, default=2.0, help="with --free: start the sphere turned by DEG")
+    parser.add_argument("--tolerance", type=float, default=1e-7, help="relative force residual (default 1e-7)")
+    parser.add_argument("--check", action="store_true", help="evaluate the dynamics at the state")
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args(argv)
+    if not args.out.endswith(".h5"):
+        parser.error("--out must name an .h5 file")
+    if not (0.0 < args.tolerance < 1.0):
+        parser.error(f"--tolerance must be in (0, 1), got {args.tolerance}")
+    try:
+        config = capsflow.Config.load(args.config, args.overrides)
+        state = capsflow.rest_state(config, symmetric=not args.free,
+                                    twist_degrees=args.twist if args.free else 0.0, tolerance=args.tolerance)
+    except (capsflow.ConfigError, ValueError, RuntimeError) as e:
+        print(f"rest_state.py: {e}", file=sys.stderr)
+        return 2
+    capsflow.write_initial_state(args.out, config, state["y"])
+    report = {k: state[k] for k in ("energy", "residual", "sphere_rotation_degrees", "iterations", "message")}
+    report["offset"] = [float(v) for v in state["offset"]]
+    report["out"] = args.out
+    if args.check:
+        model = capsflow.CapsuleModel(config)
+        rate = model.evaluate(state["y"], (0.0, 0.0, -1.0))
+        n = model.node_count
+        report["max_membrane_speed"] = float(np.abs(rate[:3 * n]).max())
+        report["sphere_speed"] = float(np.linalg.norm(rate[3 * n:3 * n + 3]))
+    if args.json:
+        print(json.dumps(report, indent=2))
+    else:
+        off = report["offset"]
+        print(f"rest state ({'free' if args.free else 'symmetric'}): U = {report['energy']:.10g}, "
+              f"offset x_r - r_c = ({off[0]:.6g}, {off[1]:.6g}, {off[2]:.6g}), sphere turned "
+              f"{report['sphere_rotation_degrees']:.2f} deg, residual {report['residual']:.1e}, "
+              f"{report['iterations']} iterations")
+        if args.check:
+            print(f"dynamics at the state: max membrane speed {report['max_membrane_speed']:.2e}, "
+                  f"sphere speed {report['sphere_speed']:.2e}")
+        print(f"written: {args.out} (run.initial_state)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,108 @@
+"""Rest states by energy minimisation (capsflow.rest_state): the state found is at rest in the
+dynamics (zero velocity, not merely small energy gradient), keeps the symmetry it was asked to
+keep, starts a run that stays put, and, with the sphere free to turn, lies below the untwisted
+state in energy (the twist of docs/reproduction.md, stop 22)."""
+import importlib
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import capsflow
+
+rest_state_module = importlib.import_module("capsflow.rest_state")  # the module, not the function
+REPO = pathlib.Path(__file__).resolve().parents[2]
+HORIZONTAL = ["capsule.axis=x", "solver.sphere_geometry=flat", "forcing.type=none", "mesh.sphere_level=0"]
+
+
+def config(level):
+    return capsflow.Config("", HORIZONTAL + [f"mesh.membrane_level={level}"])
+
+
+def max_speed(model, y):
+    rate = model.evaluate(y, (0.0, 0.0, -1.0))
+    return np.abs(rate[:3 * model.node_count]).max(), np.linalg.norm(rate[3 * model.node_count:3 * model.node_count + 3])
+
+
+@pytest.fixture(scope="module")
+def level1():
+    c = config(1)
+    return c, capsflow.CapsuleModel(c), capsflow.rest_state(c)
+
+
+def test_symmetric_rest_state_is_at_rest(level1):
+    c, model, state = level1
+    # The reference capsule under gravity moves at O(1e-1); at the rest state the velocities are
+    # of the force residual's order (1e-7 of the load), measured 7e-9.
+    reference_speed, _ = max_speed(model, model.initial_state())
+    membrane, sphere = max_speed(model, state["y"])
+    assert reference_speed > 1e-2
+    assert membrane < 1e-5 * reference_speed and sphere < 1e-5 * reference_speed, (membrane, sphere)
+    assert state["residual"] < 1e-5
+    # Symmetric under x -> -x and y -> -y: no sideways offset, the sphere unturned, a real sag.
+    assert abs(state["offset"][0]) < 1e-12 and abs(state["offset"][1]) < 1e-12
+    assert state["sphere_rotation_degrees"] < 1e-9
+    assert -0.3 < state["offset"][2] < -0.1
+    assert abs(capsflow.CapsuleModel(c).membrane_surface(state["y"]).volume() - model.reference_volume) < 1e-12
+
+
+def test_free_sphere_finds_a_twisted_state_below_the_symmetric_one():
+    c = config(2)
+    model = capsflow.CapsuleModel(c)
+    symmetric = capsflow.rest_state(c)
+    free = capsflow.rest_state(c, symmetric=False, twist_degrees=2.0)
+    # Measured at level 2: U = -0.37232 (symmetric) and -0.39786 (sphere turned 95 degrees).
+    assert free["energy"] < symmetric["energy"] - 1e-2
+    assert free["sphere_rotation_degrees"] > 45.0
+    membrane, sphere = max_speed(model, free["y"])
+    assert membrane < 1e-6 and sphere < 1e-6, (membrane, sphere)
+
+
+def test_written_state_starts_a_run_that_stays_put(level1, tmp_path):
+    c, _, state = level1
+    path = tmp_path / "rest.h5"
+    capsflow.write_initial_state(str(path), c, state["y"])
+    run_config = c.with_overrides([f"run.initial_state={str(path)!r}".replace("'", '"'), "time.dt=5e-4",
+                                   "time.t_end=0.05", "output.trajectory_every=10", "output.snapshot_every=0",
+                                   "output.fit_window=[0.0,0.05]"])
+    capsflow.run(run_config, tmp_path / "run")
+    trajectory = capsflow.read_trajectory(str(tmp_path / "run" / "trajectory.csv"))
+    zc = np.asarray(trajectory["zc"])
+    assert np.abs(zc - zc[0]).max() < 1e-8
+    # Another capsule (a different spring band) refuses the file, naming the difference.
+    other = c.with_overrides(["capsule.spring_band=0.4", f"run.initial_state={str(path)!r}".replace("'", '"')])
+    with pytest.raises(capsflow.ConfigError, match="spring_band"):
+        capsflow.run(other, tmp_path / "other")
+
+
+def test_left_jacobian_maps_a_rotation_vector_step_to_a_space_rotation():
+    w = np.array([0.4, -1.1, 0.7])
+    d = 1e-6 * np.array([0.3, 0.5, -0.2])
+    step = rest_state_module._rotation_matrix(w + d) @ rest_state_module._rotation_matrix(w).T
+    small = np.array([step[2, 1] - step[1, 2], step[0, 2] - step[2, 0], step[1, 0] - step[0, 1]]) / 2.0
+    assert np.allclose(small, rest_state_module._left_jacobian(w) @ d, rtol=0, atol=1e-12)
+
+
+def test_bad_arguments_are_refused():
+    c = config(1)
+    with pytest.raises(ValueError, match="twist_degrees needs symmetric=False"):
+        capsflow.rest_state(c, twist_degrees=3.0)
+    with pytest.raises(ValueError, match="b along a coordinate axis"):
+        capsflow.rest_state(c, b=(0.3, 0.0, -1.0))
+    with pytest.raises(ValueError, match="no load"):
+        capsflow.rest_state(c, symmetric=False, b=(0.0, 0.0, 0.0))
+
+
+def test_script_writes_the_state_and_reports_it(tmp_path):
+    toml = tmp_path / "c.toml"
+    toml.write_text(config(1).to_toml())
+    out = tmp_path / "s.h5"
+    done = subprocess.run([sys.executable, str(REPO / "scripts" / "rest_state.py"), str(toml), "--out", str(out),
+                           "--check"], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "written" in done.stdout and out.exists()
+    bad = subprocess.run([sys.executable, str(REPO / "scripts" / "rest_state.py"), str(toml), "--out", str(out),
+                          "--set", "mesh.membrane_level=12"], capture_output=True, text=True, timeout=120)
+    assert bad.returncode == 2 and "mesh.membrane_level" in bad.stderr
