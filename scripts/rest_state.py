@@ -25,7 +25,7 @@ def main(argv=None):
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", dest="overrides")
     parser.add_argument("--free", action="store_true", help="let the sphere turn (no mirror symmetry)")
     parser.add_argument("--twist", type=float, default=2.0, help="with --free: start the sphere turned by DEG")
-    parser.add_argument("--tolerance", type=float, default=1e-7, help="relative force residual (default 1e-7)")
+    parser.add_argument("--tolerance", type=float, default=1e-5, help="relative force residual (default 1e-5)")
     parser.add_argument("--check", action="store_true", help="evaluate the dynamics at the state")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args(argv)

@@ -97,7 +97,7 @@ def _mirror(reference_nodes, normal_axis):
     return flip, partner
 
 
-def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), tolerance=1e-7,
+def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), tolerance=1e-5,
                max_iterations=200000, start=None):
     """A rest state of the capsule of `config` under the steady body acceleration b (default:
     gravity alone, the settled capsule). Returns a dict:
@@ -111,8 +111,11 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
     twist_degrees: turn the sphere about the capsule's axis by this much at the start (needs
     symmetric=False), to leave a symmetric stationary point that is not a minimum.
     start: a state to start from instead of the reference (e.g. a run's settled state).
+    tolerance: the relative residual L-BFGS aims at. Its line search works on U, whose round-off
+    bounds what it can resolve of the stiff (bending) modes: it reaches 2e-7 at levels 1-2, 5e-6 at
+    level 3 and 1.5e-5 at level 4, where the sag is then converged to 6 digits.
     Raises ValueError for inconsistent arguments and RuntimeError if L-BFGS stops with a relative
-    residual above 100 * tolerance."""
+    residual above 10 * tolerance."""
     from scipy.optimize import minimize
 
     model = _capsflow.CapsuleModel(config)
@@ -191,7 +194,7 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
     volume_gradient = _volume_gradient(x, triangles)
     pressure = np.sum(g["nodes"] * volume_gradient) / np.sum(volume_gradient**2)
     residual = np.abs(g["nodes"] - pressure * volume_gradient).max() / load0
-    if residual > 100 * tolerance:
+    if residual > 10 * tolerance:
         raise RuntimeError(f"rest_state: L-BFGS stopped at relative residual {residual:.1e} "
                            f"(tolerance {tolerance:.0e}) after {result.nit} iterations: {result.message}")
     surface = model.membrane_surface(y)

@@ -29,7 +29,7 @@ def max_speed(model, y):
 @pytest.fixture(scope="module")
 def level1():
     c = config(1)
-    return c, capsflow.CapsuleModel(c), capsflow.rest_state(c)
+    return c, capsflow.CapsuleModel(c), capsflow.rest_state(c, tolerance=1e-7)
 
 
 def test_symmetric_rest_state_is_at_rest(level1):
@@ -51,8 +51,8 @@ def test_symmetric_rest_state_is_at_rest(level1):
 def test_free_sphere_finds_a_twisted_state_below_the_symmetric_one():
     c = config(2)
     model = capsflow.CapsuleModel(c)
-    symmetric = capsflow.rest_state(c)
-    free = capsflow.rest_state(c, symmetric=False, twist_degrees=2.0)
+    symmetric = capsflow.rest_state(c, tolerance=1e-7)
+    free = capsflow.rest_state(c, symmetric=False, twist_degrees=2.0, tolerance=1e-7)
     # Measured at level 2: U = -0.37232 (symmetric) and -0.39786 (sphere turned 95 degrees).
     assert free["energy"] < symmetric["energy"] - 1e-2
     assert free["sphere_rotation_degrees"] > 45.0
