@@ -119,6 +119,9 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
     from scipy.optimize import minimize
 
     model = _capsflow.CapsuleModel(config)
+    if not model.has_sphere:
+        raise ValueError("capsule.sphere = false: without the heavy sphere the light inner fluid makes the "
+                         "capsule rise, so it has no rest state under gravity")
     settings = config.to_dict()
     axis = _AXES[settings["capsule"]["axis"]]
     b = np.asarray(b, dtype=float)

@@ -91,6 +91,8 @@ def test_bad_arguments_are_refused():
         capsflow.rest_state(c, twist_degrees=3.0)
     with pytest.raises(ValueError, match="b along a coordinate axis"):
         capsflow.rest_state(c, b=(0.3, 0.0, -1.0))
+    with pytest.raises(ValueError, match="no rest state"):
+        capsflow.rest_state(c.with_overrides(["capsule.sphere=false"]))
     with pytest.raises(ValueError, match="no load"):
         capsflow.rest_state(c, symmetric=False, b=(0.0, 0.0, 0.0))
 
