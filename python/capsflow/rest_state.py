@@ -13,13 +13,20 @@ of the sphere, q = exp(w) q_start. The gradient follows by the chain rule: dU/dz
 s / (3 V) dV/dz with G = dU/dx, and dU/dw = J_l(w)^T dU/dphi with J_l the left Jacobian of the
 rotation's exponential map.
 
-symmetric=True keeps the state symmetric under the two coordinate mirrors whose planes hold b
-(for gravity along z: x -> -x and y -> -y; the reference mesh must have both, as the icosphere-
-derived spheroids do), so the sphere stays unturned and on the capsule's vertical midline: the
-untwisted rest state. It is a stationary point of U but, with the paper's parameters, not its
-minimum: symmetric=False (with twist_degrees > 0 to leave the symmetric point) lets the sphere
-turn, and it settles turned by about 90 degrees with the membrane twisted after it, sagging
-further and lower in energy (docs/reproduction.md, stop 22)."""
+Three kinds (mode):
+  "symmetric"  both coordinate mirrors whose planes hold b (for gravity along z: x -> -x and
+               y -> -y; the reference mesh must have both, as the icosphere-derived spheroids do):
+               the sphere unturned, on the capsule's vertical midline. The untwisted state.
+  "held"       no symmetry imposed, the sphere's orientation held: the membrane may turn about the
+               sphere. With the paper's parameters (long axis horizontal) the untwisted state is not
+               a minimum: the membrane settles twisted by about 14.6 degrees about its axis relative
+               to the sphere, the state unforced runs reach within a few time units.
+  "free"       the sphere turns too: the discrete energy's minimum. Beyond the relative twist it
+               turns both together by about 80 degrees more, which the continuum model does not
+               prefer (the reference is axisymmetric): that part of the energy drop and the torque
+               that drives it shrink under refinement (docs/reproduction.md, stop 22).
+Twisted states are found from a seed: twist_degrees turns the membrane about the capsule's axis at
+the start (default 2 for "held" and "free")."""
 
 import math
 
@@ -91,13 +98,13 @@ def _mirror(reference_nodes, normal_axis):
     distance, partner = cKDTree(reference_nodes.T).query((reference_nodes * flip).T)
     scale = np.abs(reference_nodes).max()
     if distance.max() > 1e-9 * scale:
-        raise ValueError("symmetric=True needs a reference membrane symmetric under the mirror "
+        raise ValueError('mode "symmetric" needs a reference membrane symmetric under the mirror '
                          f"{'xyz'[normal_axis]} -> -{'xyz'[normal_axis]}; this mesh is not "
                          f"(largest mismatch {distance.max():.2e})")
     return flip, partner
 
 
-def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), tolerance=1e-5,
+def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0), tolerance=1e-5,
                max_iterations=200000, start=None):
     """A rest state of the capsule of `config` under the steady body acceleration b (default:
     gravity alone, the settled capsule). Returns a dict:
@@ -106,10 +113,13 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
       residual    largest nodal force imbalance |dU/dx_i + p dV/dx_i| (p the pressure that the
                   volume constraint exerts), relative to the largest nodal load at the start
       offset      x_r - r_c, the sphere's offset from the volume centre (its sag)
-      sphere_rotation_degrees  the sphere's rotation angle; iterations; message
-    symmetric: keep the symmetry under the two coordinate mirrors whose planes hold b.
-    twist_degrees: turn the sphere about the capsule's axis by this much at the start (needs
-    symmetric=False), to leave a symmetric stationary point that is not a minimum.
+      sphere_rotation_degrees  the sphere's rotation angle
+      sphere_torque  the springs' torque on the sphere (zero at a rest state; "held" leaves what
+                  the held orientation takes); iterations; message
+    mode: "symmetric", "held" or "free" (module docstring).
+    twist_degrees: turn the membrane about the capsule's axis (through its volume centre) by this
+    much at the start, to leave the symmetric stationary point; default 0 for "symmetric" (where
+    only 0 is allowed) and 2 otherwise.
     start: a state to start from instead of the reference (e.g. a run's settled state).
     tolerance: the relative residual L-BFGS aims at. Its line search works on U, whose round-off
     bounds what it can resolve of the stiff (bending) modes: it reaches 2e-7 at levels 1-2, 5e-6 at
@@ -129,8 +139,12 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
         raise ValueError("b must be three finite numbers")
     if not np.any(b):
         raise ValueError("no load: b = 0 leaves the reference state at rest")
-    if symmetric and twist_degrees != 0.0:
-        raise ValueError("twist_degrees needs symmetric=False (a twist breaks the mirror symmetry)")
+    if mode not in ("symmetric", "held", "free"):
+        raise ValueError(f'mode must be "symmetric", "held" or "free", got {mode!r}')
+    if twist_degrees is None:
+        twist_degrees = 0.0 if mode == "symmetric" else 2.0
+    if mode == "symmetric" and twist_degrees != 0.0:
+        raise ValueError('twist_degrees needs mode "held" or "free" (a twist breaks the mirror symmetry)')
     reference = model.reference_membrane
     triangles = reference.triangles
     n = model.node_count
@@ -142,10 +156,10 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
     rotation_start = _matrix_of(q_start)
 
     mirrors = []
-    if symmetric:
+    if mode == "symmetric":
         normals = [k for k in range(3) if b[k] == 0.0]
         if len(normals) < 2:
-            raise ValueError(f"symmetric=True needs b along a coordinate axis, got b = {b.tolist()}")
+            raise ValueError(f'mode "symmetric" needs b along a coordinate axis, got b = {b.tolist()}')
         mirrors = [_mirror(reference.nodes, k) for k in normals]
         free_centre = np.array([0.0 if k in normals else 1.0 for k in range(3)])
 
@@ -173,15 +187,20 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
         dw = _left_jacobian(w).T @ g["sphere_rotation"]
         if mirrors:  # the two mirrors leave no rotation of the sphere and no sideways shift
             dz, dc, dw = symmetrise(dz), dc * free_centre, np.zeros(3)
+        elif mode == "held":
+            dw = np.zeros(3)
         return energy, np.concatenate([dz.ravel(), dc, dw])
 
     z0 = y_start[:3 * n].reshape(n, 3).T.copy()
     centre0 = y_start[3 * n:3 * n + 3].copy()
     if mirrors:
         z0, centre0 = symmetrise(z0), centre0 * free_centre
-    w0 = np.zeros(3)
-    w0[axis] = math.radians(twist_degrees)
-    v = np.concatenate([z0.ravel(), centre0, w0])
+    if twist_degrees != 0.0:
+        turn = np.zeros(3)
+        turn[axis] = math.radians(twist_degrees)
+        pivot = _capsflow.SurfaceMesh(np.ascontiguousarray(z0), triangles).volume_centre()[:, None]
+        z0 = _rotation_matrix(turn) @ (z0 - pivot) + pivot
+    v = np.concatenate([z0.ravel(), centre0, np.zeros(3)])
 
     load0 = np.abs(model.potential_energy(state(v), b)[1]["nodes"]).max()
     result = minimize(energy_and_gradient, v, jac=True, method="L-BFGS-B",
@@ -205,4 +224,5 @@ def rest_state(config, symmetric=True, twist_degrees=0.0, b=(0.0, 0.0, -1.0), to
     return dict(y=y, energy=energy, residual=residual,
                 offset=y[3 * n:3 * n + 3] - surface.volume_centre(),
                 sphere_rotation_degrees=math.degrees(2 * math.acos(min(1.0, abs(q[0])))),
+                sphere_torque=-g["sphere_rotation"],
                 iterations=int(result.nit), message=str(result.message))

@@ -1,7 +1,7 @@
 """Rest states by energy minimisation (capsflow.rest_state): the state found is at rest in the
 dynamics (zero velocity, not merely small energy gradient), keeps the symmetry it was asked to
-keep, starts a run that stays put, and, with the sphere free to turn, lies below the untwisted
-state in energy (the twist of docs/reproduction.md, stop 22)."""
+keep, starts a run that stays put, and, with the membrane or also the sphere free to turn, lies
+below the untwisted state in energy (the twist of docs/reproduction.md, stop 22)."""
 import importlib
 import pathlib
 import subprocess
@@ -48,16 +48,21 @@ def test_symmetric_rest_state_is_at_rest(level1):
     assert abs(capsflow.CapsuleModel(c).membrane_surface(state["y"]).volume() - model.reference_volume) < 1e-12
 
 
-def test_free_sphere_finds_a_twisted_state_below_the_symmetric_one():
+def test_twisted_states_lie_below_the_symmetric_one():
     c = config(2)
     model = capsflow.CapsuleModel(c)
     symmetric = capsflow.rest_state(c, tolerance=1e-7)
-    free = capsflow.rest_state(c, symmetric=False, twist_degrees=2.0, tolerance=1e-7)
-    # Measured at level 2: U = -0.37232 (symmetric) and -0.39786 (sphere turned 95 degrees).
-    assert free["energy"] < symmetric["energy"] - 1e-2
-    assert free["sphere_rotation_degrees"] > 45.0
+    held = capsflow.rest_state(c, mode="held", tolerance=1e-7)
+    free = capsflow.rest_state(c, mode="free", tolerance=1e-7)
+    # Measured at level 2: U = -0.37232 (symmetric), -0.37822 (membrane turned 13.7 degrees about
+    # the held sphere), -0.39786 (free: sphere turned 95 degrees).
+    assert held["energy"] < symmetric["energy"] - 4e-3
+    assert free["energy"] < held["energy"] - 1e-2
+    assert held["sphere_rotation_degrees"] == 0.0 and free["sphere_rotation_degrees"] > 45.0
+    assert held["offset"][2] < symmetric["offset"][2] - 3e-3  # the twisted capsule sags further
     membrane, sphere = max_speed(model, free["y"])
     assert membrane < 1e-6 and sphere < 1e-6, (membrane, sphere)
+    assert np.linalg.norm(free["sphere_torque"]) < 1e-7
 
 
 def test_written_state_starts_a_run_that_stays_put(level1, tmp_path):
@@ -87,14 +92,16 @@ def test_left_jacobian_maps_a_rotation_vector_step_to_a_space_rotation():
 
 def test_bad_arguments_are_refused():
     c = config(1)
-    with pytest.raises(ValueError, match="twist_degrees needs symmetric=False"):
+    with pytest.raises(ValueError, match="twist_degrees needs mode"):
         capsflow.rest_state(c, twist_degrees=3.0)
+    with pytest.raises(ValueError, match="mode must be"):
+        capsflow.rest_state(c, mode="twisted")
     with pytest.raises(ValueError, match="b along a coordinate axis"):
         capsflow.rest_state(c, b=(0.3, 0.0, -1.0))
     with pytest.raises(ValueError, match="no rest state"):
         capsflow.rest_state(c.with_overrides(["capsule.sphere=false"]))
     with pytest.raises(ValueError, match="no load"):
-        capsflow.rest_state(c, symmetric=False, b=(0.0, 0.0, 0.0))
+        capsflow.rest_state(c, mode="free", b=(0.0, 0.0, 0.0))
 
 
 def test_script_writes_the_state_and_reports_it(tmp_path):
