@@ -74,8 +74,9 @@ class CapsuleModel {
   void evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, Eigen::VectorXd& dydt);
   const CapsuleEvaluation& last_evaluation() const { return last_; }
 
-  // The capsule's potential energy under a steady body acceleration b, whose minima over states of
-  // volume V0 are its static equilibria (the states where evaluate() gives zero velocity):
+  // The capsule's potential energy under a steady body acceleration b, whose stationary points over
+  // states of volume V0 are its rest states (where evaluate() gives zero velocity; the stable ones
+  // are its minima):
   //   U = E_membrane (in-plane + bending) + E_springs - V0 b.x_r + b.int_V x dV,
   // the last two terms the potentials of the sphere's excess weight V0 b and of the light inner
   // fluid. -dU/dx_i is the load evaluate() assembles, up to a uniform pressure (its density load is
