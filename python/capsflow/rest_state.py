@@ -120,7 +120,8 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
     twist_degrees: turn the membrane about the capsule's axis (through its volume centre) by this
     much at the start, to leave the symmetric stationary point; default 0 for "symmetric" (where
     only 0 is allowed) and 2 otherwise.
-    start: a state to start from instead of the reference (e.g. a run's settled state).
+    start: a state to start from instead of the reference (e.g. a run's settled state), near the
+    origin as the reference is: "symmetric" averages it over the mirrors through the origin.
     tolerance: the relative residual L-BFGS aims at. Its line search works on U, whose round-off
     bounds what it can resolve of the stiff (bending) modes: it reaches 2e-7 at levels 1-2, 5e-6 at
     level 3 and 1.5e-5 at level 4, where the sag is then converged to 6 digits.
