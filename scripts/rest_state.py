@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The settled capsule in seconds: the rest state of a configuration's capsule under gravity, by
-minimising its potential energy (capsflow.rest_state, python/capsflow/rest_state.py), written as a
+minimising its potential energy (capsflow.rest_state, python/capsflow/rest_states.py), written as a
 file for run.initial_state. Prints the energy, the sphere's offset from the volume centre (its sag),
 the sphere's rotation, the relative force residual and, with --check, the largest velocity that
 the dynamics gives at the state (zero at a rest state, up to the residual).

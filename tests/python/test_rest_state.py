@@ -2,7 +2,6 @@
 dynamics (zero velocity, not merely small energy gradient), keeps the symmetry it was asked to
 keep, starts a run that stays put, and, with the membrane or also the sphere free to turn, lies
 below the untwisted state in energy (the twist of docs/reproduction.md, stop 22)."""
-import importlib
 import pathlib
 import subprocess
 import sys
@@ -11,8 +10,8 @@ import numpy as np
 import pytest
 
 import capsflow
+from capsflow import rest_states
 
-rest_state_module = importlib.import_module("capsflow.rest_state")  # the module, not the function
 REPO = pathlib.Path(__file__).resolve().parents[2]
 HORIZONTAL = ["capsule.axis=x", "solver.sphere_geometry=flat", "forcing.type=none", "mesh.sphere_level=0"]
 
@@ -85,9 +84,9 @@ def test_written_state_starts_a_run_that_stays_put(level1, tmp_path):
 def test_left_jacobian_maps_a_rotation_vector_step_to_a_space_rotation():
     w = np.array([0.4, -1.1, 0.7])
     d = 1e-6 * np.array([0.3, 0.5, -0.2])
-    step = rest_state_module._rotation_matrix(w + d) @ rest_state_module._rotation_matrix(w).T
+    step = rest_states._rotation_matrix(w + d) @ rest_states._rotation_matrix(w).T
     small = np.array([step[2, 1] - step[1, 2], step[0, 2] - step[2, 0], step[1, 0] - step[0, 1]]) / 2.0
-    assert np.allclose(small, rest_state_module._left_jacobian(w) @ d, rtol=0, atol=1e-12)
+    assert np.allclose(small, rest_states._left_jacobian(w) @ d, rtol=0, atol=1e-12)
 
 
 def test_bad_arguments_are_refused():
