@@ -45,22 +45,25 @@ Eigen::VectorXd CapsuleModel::initial_state() const {
   return y;
 }
 
-// Nodal integrals of the density load -(b.(x - r_c)) n over each flat triangle: with g = b.(x - r_c)
-// linear, int_T phi_i g dS = A/12 (g_i + g_0 + g_1 + g_2), so node i of triangle T receives
-// -n A (g_i + sum g) / 12 and the total is -int (b.(x - r_c)) n dS = -V_h b (divergence theorem).
-void CapsuleModel::add_density_load(const Eigen::Vector3d& b) {
-  const Eigen::Matrix3Xd& x = membrane_.nodes;
-  const Vec3 rc = last_.volume_centre;
-  for (Eigen::Index k = 0; k < membrane_.triangle_count(); ++k) {
-    const int i0 = membrane_.triangles(0, k), i1 = membrane_.triangles(1, k), i2 = membrane_.triangles(2, k);
+namespace {
+
+// Adds to load the nodal integrals of the density load -(b.(x - origin)) n over each flat
+// triangle: with g = b.(x - origin) linear, int_T phi_i g dS = A/12 (g_i + g_0 + g_1 + g_2), so
+// node i of triangle T receives -n A (g_i + sum g) / 12 and the total is -V_h b (divergence theorem).
+void add_density_load(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xi& triangles, const Eigen::Vector3d& b,
+                      const Vec3& origin, Eigen::Matrix3Xd& load) {
+  for (Eigen::Index k = 0; k < triangles.cols(); ++k) {
+    const int i0 = triangles(0, k), i1 = triangles(1, k), i2 = triangles(2, k);
     const Vec3 area_vector = 0.5 * (x.col(i1) - x.col(i0)).cross(x.col(i2) - x.col(i0));  // A n
-    const double g0 = b.dot(x.col(i0) - rc), g1 = b.dot(x.col(i1) - rc), g2 = b.dot(x.col(i2) - rc);
+    const double g0 = b.dot(x.col(i0) - origin), g1 = b.dot(x.col(i1) - origin), g2 = b.dot(x.col(i2) - origin);
     const double sum = g0 + g1 + g2;
-    load_.col(i0) -= area_vector * ((g0 + sum) / 12.0);
-    load_.col(i1) -= area_vector * ((g1 + sum) / 12.0);
-    load_.col(i2) -= area_vector * ((g2 + sum) / 12.0);
+    load.col(i0) -= area_vector * ((g0 + sum) / 12.0);
+    load.col(i1) -= area_vector * ((g1 + sum) / 12.0);
+    load.col(i2) -= area_vector * ((g2 + sum) / 12.0);
   }
 }
+
+}  // namespace
 
 void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, Eigen::VectorXd& dydt) {
   membrane_.nodes = layout_.membrane(y);
@@ -76,7 +79,7 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
   }
   last_.volume_centre = volume_centre(membrane_);
   last_.volume = enclosed_volume(membrane_);
-  add_density_load(b);
+  add_density_load(x, membrane_.triangles, b, last_.volume_centre, load_);
 
   nodal_area_ = nodal_areas(membrane_);
   if (setup_.consistent_density) {
@@ -118,7 +121,8 @@ void CapsuleModel::evaluate(const Eigen::VectorXd& y, const Eigen::Vector3d& b, 
 
 double CapsuleModel::potential_energy(const Eigen::VectorXd& y, const Eigen::Vector3d& b,
                                       PotentialGradient& gradient) const {
-  const Eigen::Matrix3Xd x = layout_.membrane(y);
+  const SurfaceMesh surface = membrane_surface(y);
+  const Eigen::Matrix3Xd& x = surface.nodes;
   const Vec3 sphere_centre = layout_.sphere_centre(y);
   Eigen::Matrix3Xd& g = gradient.nodes;
   double energy = mechanics_.energy(x);
@@ -134,20 +138,11 @@ double CapsuleModel::potential_energy(const Eigen::VectorXd& y, const Eigen::Vec
   } else {
     mechanics_.forces(x, g);
   }
+  // The light inner fluid: potential b.int_V x dV = V_h b.r_c, whose shape derivative at node i is
+  // int (b.x) n phi_i dS, minus the density load taken about the origin.
+  energy += enclosed_volume(surface) * b.dot(volume_centre(surface));
+  add_density_load(x, surface.triangles, b, Vec3::Zero(), g);
   g = -g;
-  // b.int_V x dV = int_V (b.x) dV: per triangle the signed tetrahedron from the origin, volume
-  // v = x0.(x1 x x2)/6 and centroid (x0+x1+x2)/4; its shape derivative at node i is
-  // int (b.x) n phi_i dS (the density load of add_density_load, taken about the origin).
-  for (Eigen::Index k = 0; k < membrane_.triangle_count(); ++k) {
-    const int i0 = membrane_.triangles(0, k), i1 = membrane_.triangles(1, k), i2 = membrane_.triangles(2, k);
-    const Vec3 x0 = x.col(i0), x1 = x.col(i1), x2 = x.col(i2);
-    energy += x0.dot(x1.cross(x2)) / 6.0 * b.dot(x0 + x1 + x2) / 4.0;
-    const Vec3 area_vector = 0.5 * (x1 - x0).cross(x2 - x0);
-    const double g0 = b.dot(x0), g1 = b.dot(x1), g2 = b.dot(x2), sum = g0 + g1 + g2;
-    g.col(i0) += area_vector * ((g0 + sum) / 12.0);
-    g.col(i1) += area_vector * ((g1 + sum) / 12.0);
-    g.col(i2) += area_vector * ((g2 + sum) / 12.0);
-  }
   return energy;
 }
 

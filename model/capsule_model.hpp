@@ -102,8 +102,6 @@ class CapsuleModel {
   SurfaceMesh membrane_surface(const Eigen::VectorXd& y) const;
 
  private:
-  void add_density_load(const Eigen::Vector3d& b);
-
   CapsuleSetup setup_;
   CapsuleStateLayout layout_;
   MembraneMechanics mechanics_;

@@ -10,6 +10,7 @@
 #include "membrane/dual_areas.hpp"
 #include "python/bindings.hpp"
 #include "python/numpy_arrays.hpp"
+#include "stokes/uniform_pressure.hpp"
 
 namespace capsflow::python {
 
@@ -80,6 +81,14 @@ which checks shapes, dtypes, indices and that the surface is closed and consiste
       .def("nodal_areas", [](const SurfaceMesh& mesh) { return to_numpy(nodal_areas(mesh)); },
            "Barycentric nodal areas A_i = sum of 1/3 of the incident triangle areas (the integral of\n"
            "the hat function; what the BEM uses), shape (N,).")
+      .def("normal_integrals",
+           [](const SurfaceMesh& mesh) {
+             Eigen::Matrix3Xd n;
+             nodal_normal_integrals(mesh, n);
+             return to_numpy(std::move(n));
+           },
+           "N_i = int phi_i n dS = (1/3) sum of A n over the incident triangles, shape (3, N); on a\n"
+           "closed polyhedron also the volume's gradient dV/dx_i.")
       .def("dual_nodal_areas", [](const SurfaceMesh& mesh) { return to_numpy(dual_nodal_areas(mesh)); },
            "Circumcentric (Voronoi) dual areas (Meyer et al. 2003, Eq. 7), shape (N,).")
       .def("volume_second_moment",

@@ -10,7 +10,7 @@ at the pace of the slowest mode.
 Variables: membrane nodes z, scaled about the origin to volume V0 (x = s z, s = (V0 / V(z))^(1/3),
 exact, so every iterate has the reference volume), the sphere centre x_r and a rotation vector w
 of the sphere, q = exp(w) q_start. The gradient follows by the chain rule: dU/dz = s G - (G.z)
-s / (3 V) dV/dz with G = dU/dx, and dU/dw = J_l(w)^T dU/dphi with J_l the left Jacobian of the
+s / (3 V) dV/dz with G = dU/dx and dV/dz_i = N_i (SurfaceMesh.normal_integrals), and dU/dw = J_l(w)^T dU/dphi with J_l the left Jacobian of the
 rotation's exponential map.
 
 Three kinds (mode):
@@ -72,21 +72,6 @@ def _matrix_of(q):
     from scipy.spatial.transform import Rotation
 
     return Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
-
-
-def _signed_volume(x, triangles):
-    a, b, c = x[:, triangles[0]], x[:, triangles[1]], x[:, triangles[2]]
-    return float(np.einsum("ij,ij->j", a, np.cross(b, c, axis=0)).sum() / 6.0)
-
-
-def _volume_gradient(x, triangles):
-    """dV/dx_i = sum over the node's triangles of (1/3) A n = (1/6) of the edge cross product."""
-    a, b, c = x[:, triangles[0]], x[:, triangles[1]], x[:, triangles[2]]
-    share = np.cross(b - a, c - a, axis=0) / 6.0
-    g = np.zeros_like(x)
-    for corner in range(3):
-        np.add.at(g.T, triangles[corner], share.T)
-    return g
 
 
 def _mirror(reference_nodes, normal_axis):
@@ -170,20 +155,25 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
         return field
 
     def unpack(v):
+        """z (3, N), its surface, the scale to V0, the sphere centre and rotation vector."""
         z = v[:3 * n].reshape(3, n)
-        scale = (v0 / _signed_volume(z, triangles)) ** (1.0 / 3.0)
-        return z, scale, v[3 * n:3 * n + 3], v[3 * n + 3:]
+        surface = _capsflow.SurfaceMesh(np.ascontiguousarray(z), triangles, False)
+        return z, surface, (v0 / surface.volume()) ** (1.0 / 3.0), v[3 * n:3 * n + 3], v[3 * n + 3:]
 
-    def state(v):
-        z, scale, centre, w = unpack(v)
+    def state_of(z, scale, centre, w):
         q = _quaternion_of(_rotation_matrix(w) @ rotation_start)
         return np.concatenate([(scale * z).T.ravel(), centre, q])
 
+    def state(v):
+        z, _, scale, centre, w = unpack(v)
+        return state_of(z, scale, centre, w)
+
     def energy_and_gradient(v):
-        z, scale, centre, w = unpack(v)
-        energy, g = model.potential_energy(state(v), b)
+        z, surface, scale, centre, w = unpack(v)
+        energy, g = model.potential_energy(state_of(z, scale, centre, w), b)
         dx = g["nodes"]
-        dz = scale * dx - np.sum(dx * z) * scale / (3.0 * _signed_volume(z, triangles)) * _volume_gradient(z, triangles)
+        # x = s z with s = (V0 / V(z))^(1/3): dU/dz = s G - (G.z) s / (3 V) dV/dz, dV/dz = N_i(z)
+        dz = scale * dx - np.sum(dx * z) * scale / (3.0 * surface.volume()) * surface.normal_integrals()
         dc = g["sphere_centre"]
         dw = _left_jacobian(w).T @ g["sphere_rotation"]
         if mirrors:  # the two mirrors leave no rotation of the sphere and no sideways shift
@@ -209,18 +199,17 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
                                    gtol=tolerance * load0, ftol=1e-17))
     v = result.x
     if mirrors:
-        z, _, centre, w = unpack(v)
+        z, _, _, centre, w = unpack(v)
         v = np.concatenate([symmetrise(z).ravel(), centre * free_centre, w])
     y = state(v)
     energy, g = model.potential_energy(y, b)
-    x = y[:3 * n].reshape(n, 3).T
-    volume_gradient = _volume_gradient(x, triangles)
+    surface = model.membrane_surface(y)
+    volume_gradient = surface.normal_integrals()
     pressure = np.sum(g["nodes"] * volume_gradient) / np.sum(volume_gradient**2)
     residual = np.abs(g["nodes"] - pressure * volume_gradient).max() / load0
     if residual > 10 * tolerance:
         raise RuntimeError(f"rest_state: L-BFGS stopped at relative residual {residual:.1e} "
                            f"(tolerance {tolerance:.0e}) after {result.nit} iterations: {result.message}")
-    surface = model.membrane_surface(y)
     q = y[3 * n + 3:]
     return dict(y=y, energy=energy, residual=residual,
                 offset=y[3 * n:3 * n + 3] - surface.volume_centre(),

@@ -52,7 +52,9 @@ def test_twisted_states_lie_below_the_symmetric_one():
     model = capsflow.CapsuleModel(c)
     symmetric = capsflow.rest_state(c, tolerance=1e-7)
     held = capsflow.rest_state(c, mode="held", tolerance=1e-7)
-    free = capsflow.rest_state(c, mode="free", tolerance=1e-7)
+    # The free mode's co-rotation is nearly flat, so the energy line search stops on round-off at
+    # a residual of 0.5-2e-6 (measured; it depends on how U's terms are summed): ask for 1e-6.
+    free = capsflow.rest_state(c, mode="free", tolerance=1e-6)
     # Measured at level 2: U = -0.37232 (symmetric), -0.37822 (membrane turned 13.7 degrees about
     # the held sphere), -0.39786 (free: sphere turned 95 degrees).
     assert held["energy"] < symmetric["energy"] - 4e-3
