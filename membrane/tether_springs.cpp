@@ -28,6 +28,10 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
   if (!(major_semi_axis > 0.0)) throw std::invalid_argument("major semi-axis must be > 0");
   const int axis = static_cast<int>(major_axis);
   const double half_width = params.band * major_semi_axis;
+  // |xi| <= band a1 (MODEL.md §3) with the edge widened by round-off: icosphere-derived spheroids
+  // put 8 nodes exactly on |xi| = 0.5 a1 at every level, and without the margin the last bit of
+  // their coordinate (which axis carries the band, a mesh read from a file) decided membership.
+  const double node_rule_edge = half_width + kBandEdgeTolerance * major_semi_axis;
   // Each node's share of the band's area: its hat function's integral over the band (clipped), or
   // its nodal area times the band's profile s(|xi|), a step or the cosine ramp of `taper`.
   Eigen::VectorXd weights;
@@ -39,7 +43,7 @@ TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_ce
     weights = nodal_areas(reference);
     for (Eigen::Index i = 0; i < reference.node_count(); ++i) {
       const double xi = std::abs(reference.nodes(axis, i) - sphere_centre[axis]);
-      const double ramp = ramp_width > 0.0 ? (xi - ramp_start) / ramp_width : (xi > half_width ? 1.0 : 0.0);
+      const double ramp = ramp_width > 0.0 ? (xi - ramp_start) / ramp_width : (xi > node_rule_edge ? 1.0 : 0.0);
       weights[i] *= ramp <= 0.0 ? 1.0 : ramp >= 1.0 ? 0.0 : 0.5 * (1.0 + std::cos(std::numbers::pi * ramp));
     }
   }

@@ -10,17 +10,21 @@
 //   F_sphere = -dE/dc = -sum F_i,   T_sphere = sum (p_i - c) x (-F_i)   (about the centre c),
 // T_sphere being minus the derivative of E with respect to an infinitesimal rotation of the sphere.
 // Attached nodes: the reference nodes whose coordinate along the major axis, measured from the
-// reference sphere centre, satisfies |xi| <= band * a1 (or, with clip_to_band, every node whose
-// hat function reaches into the band, with A_i replaced by that part of it). Anchors: radial projection of each
-// reference node onto the reference sphere, b_i = a_r (X_i - c_ref) / |X_i - c_ref| (body frame =
-// reference frame, orientation identity), so l0_i = |X_i - c_ref| - a_r and the reference is
-// force-free.
+// reference sphere centre, satisfies |xi| <= band * a1 up to round-off (or, with clip_to_band,
+// every node whose hat function reaches into the band, with A_i replaced by that part of it).
+// Anchors: radial projection of each reference node onto the reference sphere,
+// b_i = a_r (X_i - c_ref) / |X_i - c_ref| (body frame = reference frame, orientation identity),
+// so l0_i = |X_i - c_ref| - a_r and the reference is force-free.
 #include <vector>
 
 #include "mesh/axis.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace capsflow {
+
+// Nodes within this fraction of a1 outside the band's edge count as on it, so inside (the node
+// rule; the clipped edge and the taper are continuous in the node positions and need no margin).
+inline constexpr double kBandEdgeTolerance = 1e-9;
 
 struct TetherParameters {
   double stiffness;   // ks: force per area per length

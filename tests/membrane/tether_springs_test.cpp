@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -49,6 +50,52 @@ TEST(TetherSprings, BandAnchorsAndRestLengthsFollowTheReference) {
 // capsule.spring_band_edge = "clipped": every node whose hat function reaches into the band is
 // attached with ks times its part of the band (membrane/band_weights.hpp), nodes just outside
 // included, and the total stiffness is ks times the band's area.
+// The node rule's membership must not depend on round-off: icosphere-derived spheroids put 8
+// nodes exactly on |xi| = 0.5 a1 at every level, whose computed |xi| lands 1e-16 outside for the
+// long axis along x or y and on the edge along z. They are inside (MODEL.md §3: <=) for every
+// axis, for a centre moved by 1e-15 either way, and for the mesh turned 90 degrees about its
+// axis; the band is mirror symmetric.
+TEST(TetherSprings, EdgeNodesAreInsideWhateverTheAxisAndTheRoundOff) {
+  const SpheroidAxes axes = spheroid_axes(3.0);
+  for (int level = 1; level <= 4; ++level) {
+    const SurfaceMesh z_mesh = prolate_spheroid(level, 3.0, Axis::z);
+    int strictly_inside = 0, on_edge = 0;
+    for (Eigen::Index i = 0; i < z_mesh.node_count(); ++i) {
+      const double gap = std::abs(z_mesh.nodes(2, i)) - 0.5 * axes.major;
+      if (gap < -1e-12) ++strictly_inside;
+      if (std::abs(gap) <= 1e-12) ++on_edge;
+    }
+    ASSERT_EQ(on_edge, 8) << "level " << level;
+    const auto attached = [&](const SurfaceMesh& mesh, Axis axis, const Vec3& centre) {
+      const TetherSprings springs{mesh, centre, 0.25, axis, axes.major, {100.0, 0.5}};
+      return springs.attached_nodes();
+    };
+    for (Axis axis : {Axis::x, Axis::y, Axis::z}) {
+      const SurfaceMesh mesh = prolate_spheroid(level, 3.0, axis);
+      const int a = static_cast<int>(axis);
+      for (double shift : {0.0, 1e-15, -1e-15}) {
+        Vec3 centre = Vec3::Zero();
+        centre[a] = shift;
+        const std::vector<int> nodes = attached(mesh, axis, centre);
+        EXPECT_EQ(static_cast<int>(nodes.size()), strictly_inside + on_edge)
+            << "level " << level << ", axis " << a << ", shift " << shift;
+      }
+      SurfaceMesh turned = mesh;  // 90 degrees about the long axis
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      turned.nodes.row(b) = -mesh.nodes.row(c);
+      turned.nodes.row(c) = mesh.nodes.row(b);
+      EXPECT_EQ(static_cast<int>(attached(turned, axis, Vec3::Zero()).size()),
+                strictly_inside + on_edge)
+          << "turned mesh, level " << level << ", axis " << a;
+      std::vector<double> xi;
+      for (int i : attached(mesh, axis, Vec3::Zero())) xi.push_back(mesh.nodes(a, i));
+      std::sort(xi.begin(), xi.end());
+      for (std::size_t k = 0; k < xi.size(); ++k)
+        EXPECT_NEAR(xi[k], -xi[xi.size() - 1 - k], 1e-14) << "level " << level << ", axis " << a;
+    }
+  }
+}
+
 TEST(TetherSprings, ClippedBandWeighsEachNodeByItsPartOfTheBand) {
   const TetheredCapsule s;
   const TetherSprings clipped{s.ref, s.centre, s.radius, Axis::z, s.axes.major, {100.0, 0.5, true}};
