@@ -47,9 +47,6 @@ TEST(TetherSprings, BandAnchorsAndRestLengthsFollowTheReference) {
   EXPECT_NEAR(s.springs.energy(s.ref.nodes, s.centre, Eigen::Quaterniond::Identity()), 0.0, 1e-28);
 }
 
-// capsule.spring_band_edge = "clipped": every node whose hat function reaches into the band is
-// attached with ks times its part of the band (membrane/band_weights.hpp), nodes just outside
-// included, and the total stiffness is ks times the band's area.
 // The node rule's membership must not depend on round-off: icosphere-derived spheroids put 8
 // nodes exactly on |xi| = 0.5 a1 at every level, whose computed |xi| lands 1e-16 outside for the
 // long axis along x or y and on the edge along z. They are inside (MODEL.md §3: <=) for every
@@ -96,6 +93,9 @@ TEST(TetherSprings, EdgeNodesAreInsideWhateverTheAxisAndTheRoundOff) {
   }
 }
 
+// capsule.spring_band_edge = "clipped": every node whose hat function reaches into the band is
+// attached with ks times its part of the band (membrane/band_weights.hpp), nodes just outside
+// included, and the total stiffness is ks times the band's area.
 TEST(TetherSprings, ClippedBandWeighsEachNodeByItsPartOfTheBand) {
   const TetheredCapsule s;
   const TetherSprings clipped{s.ref, s.centre, s.radius, Axis::z, s.axes.major, {100.0, 0.5, true}};
