@@ -9,6 +9,13 @@
 #include "mesh/geometry.hpp"
 
 namespace capsflow {
+namespace {
+
+// Nodes within this fraction of a1 outside the band's edge count as on it, so inside (the node
+// rule; the clipped edge and the taper are continuous in the node positions and need no margin).
+constexpr double kBandEdgeTolerance = 1e-9;
+
+}  // namespace
 
 TetherSprings::TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_centre,
                              double sphere_radius, Axis major_axis, double major_semi_axis,

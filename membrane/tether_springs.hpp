@@ -22,10 +22,6 @@
 
 namespace capsflow {
 
-// Nodes within this fraction of a1 outside the band's edge count as on it, so inside (the node
-// rule; the clipped edge and the taper are continuous in the node positions and need no margin).
-inline constexpr double kBandEdgeTolerance = 1e-9;
-
 struct TetherParameters {
   double stiffness;   // ks: force per area per length
   double band = 0.5;  // attach nodes with |xi| <= band * a1 along the major axis

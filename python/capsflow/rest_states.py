@@ -10,8 +10,8 @@ at the pace of the slowest mode.
 Variables: membrane nodes z, scaled about the origin to volume V0 (x = s z, s = (V0 / V(z))^(1/3),
 exact, so every iterate has the reference volume), the sphere centre x_r and a rotation vector w
 of the sphere, q = exp(w) q_start. The gradient follows by the chain rule: dU/dz = s G - (G.z)
-s / (3 V) dV/dz with G = dU/dx and dV/dz_i = N_i (SurfaceMesh.normal_integrals), and dU/dw = J_l(w)^T dU/dphi with J_l the left Jacobian of the
-rotation's exponential map.
+s / (3 V) dV/dz with G = dU/dx and dV/dz_i = N_i (SurfaceMesh.normal_integrals), and
+dU/dw = J_l(w)^T dU/dphi with J_l the left Jacobian of the rotation's exponential map.
 
 Three kinds (mode):
   "symmetric"  both coordinate mirrors whose planes hold b (for gravity along z: x -> -x and
