@@ -5,5 +5,6 @@ add_library(capsflow_mesh
   mesh_quality.cpp
   topology.cpp
   mesh_io.cpp
-  consistent_density.cpp)
+  consistent_density.cpp
+  point_surface_distance.cpp)
 target_link_libraries(capsflow_mesh PUBLIC capsflow_base capsflow_options)

@@ -1,10 +1,12 @@
 #include "model/capsule_model.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/point_surface_distance.hpp"
 #include "stokes/uniform_pressure.hpp"
 
 namespace capsflow {
@@ -165,6 +167,11 @@ SurfaceMesh CapsuleModel::membrane_surface(const Eigen::VectorXd& y) const {
   SurfaceMesh m = membrane_;
   m.nodes = layout_.membrane(y);
   return m;
+}
+
+double CapsuleModel::sphere_clearance(const Eigen::VectorXd& y) const {
+  if (!setup_.sphere) return std::numeric_limits<double>::quiet_NaN();
+  return signed_distance_inside(membrane_surface(y), layout_.sphere_centre(y)) - setup_.sphere->radius;
 }
 
 }  // namespace capsflow

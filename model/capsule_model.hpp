@@ -100,6 +100,10 @@ class CapsuleModel {
   // The sphere surface at the centre stored in y (empty mesh without a sphere).
   SurfaceMesh sphere_surface(const Eigen::VectorXd& y) const;
   SurfaceMesh membrane_surface(const Eigen::VectorXd& y) const;
+  // How far the sphere's surface is from the membrane polyhedron: distance from its centre minus
+  // a_r, negative once it touches or its centre has left; NaN without a sphere. The near field
+  // between the two must resolve this gap (element sizes at least comparable to it).
+  double sphere_clearance(const Eigen::VectorXd& y) const;
 
  private:
   CapsuleSetup setup_;

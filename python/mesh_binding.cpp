@@ -6,6 +6,7 @@
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "mesh/point_surface_distance.hpp"
 #include "mesh/topology.hpp"
 #include "membrane/dual_areas.hpp"
 #include "python/bindings.hpp"
@@ -72,6 +73,10 @@ which checks shapes, dtypes, indices and that the surface is closed and consiste
       .def("surface_area", &surface_area, "Total area, sum of the flat triangles' areas.")
       .def("volume", &enclosed_volume,
            "Enclosed volume of the polyhedron (signed tetrahedra; positive for outward triangles).")
+      .def("signed_distance", [](const SurfaceMesh& mesh, const py::handle& point) {
+             return signed_distance_inside(mesh, to_vec3(point, "point"));
+           }, py::arg("point"),
+           "Distance from the point to the nearest point of the polyhedron, positive inside, negative outside.")
       .def("volume_centre", [](const SurfaceMesh& mesh) { return to_numpy(volume_centre(mesh)); },
            "Volume centre r_c = (1/V) int_V x dV, exact for the polyhedron (MODEL.md §5), shape (3,).")
       .def("triangle_areas", [](const SurfaceMesh& mesh) { return to_numpy(triangle_areas(mesh)); },

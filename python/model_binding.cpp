@@ -202,6 +202,11 @@ Built from a Config (capsflow.CapsuleModel(config)); evaluate releases the GIL.)
           "sphere_surface", [](const Model& w, const py::object& y) { return w.model.sphere_surface(w.state_from(y)); },
           py::arg("y"), "The sphere surface at the state's centre (empty without a sphere).")
       .def(
+          "sphere_clearance", [](const Model& w, const py::object& y) { return w.model.sphere_clearance(w.state_from(y)); },
+          py::arg("y"),
+          "Distance from the sphere's surface to the membrane polyhedron (trajectory.csv's clearance):\n"
+          "negative once it touches or its centre is outside, NaN without a sphere.")
+      .def(
           "potential_energy",
           [](Model& w, const py::object& y, const py::object& b) {
             const Eigen::VectorXd state = w.state_from(y);

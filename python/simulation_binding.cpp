@@ -95,6 +95,7 @@ struct Simulation : Serialised {
     d["area"] = surface_area(membrane);
     d["taylor"] = taylor_parameter(membrane);
     d["max_tension"] = tensions.maxCoeff();
+    d["clearance"] = m.sphere_clearance(y);
     if (python_acceleration.is_none()) {
       d["alpha"] = to_numpy(forcing.alpha(step, 0.0));
     } else {
@@ -235,7 +236,8 @@ orientation (w, x, y, z), model (the CapsuleModel), config.)doc")
         return s.observables();
       },
            "dict: step, t, volume_centre (3,), sphere_centre (3,), volume, area, taylor, max_tension,\n"
-           "alpha (3,; None with a Python acceleration), as in trajectory.csv.")
+           "clearance (sphere surface to membrane; NaN without a sphere), alpha (3,; None with a Python\n"
+           "acceleration), as in trajectory.csv.")
       .def(
           "body_acceleration",
           [](Simulation& s) {

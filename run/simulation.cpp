@@ -38,7 +38,7 @@ const std::vector<std::string> kRigidVelocityColumns{"step", "t", "vx", "vy", "v
 
 const std::vector<std::string> kTrajectoryColumns{
     "step", "t", "xc", "yc", "zc", "xr", "yr", "zr", "volume", "area", "taylor", "max_tension",
-    "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z"};
+    "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z", "clearance"};
 
 void prepare_directory(const RunOptions& options) {
   const fs::path& dir = options.out_dir;
@@ -251,10 +251,15 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
     const double taylor = (ellipsoid.semi_axes[2] - ellipsoid.semi_axes[0]) / (ellipsoid.semi_axes[2] + ellipsoid.semi_axes[0]);
     Vec3 major = ellipsoid.directions.col(2);
     if (major[static_cast<int>(config.capsule.axis)] < 0.0) major = -major;  // sign convention: along the reference axis
+    const double clearance = model.sphere_clearance(state);
     trajectory.append(n, {static_cast<double>(n) * dt, rc.x(), rc.y(), rc.z(), xr.x(), xr.y(), xr.z(), volume,
                           surface_area(membrane), taylor, tensions.maxCoeff(), alpha.x(), alpha.y(), alpha.z(),
-                          major.x(), major.y(), major.z()});
+                          major.x(), major.y(), major.z(), clearance});
     const double t = static_cast<double>(n) * dt;
+    if (clearance <= 0.0) {  // false for NaN (no sphere)
+      throw SimulationDiverged("the sphere reached the membrane at t = " + std::to_string(t) + ": clearance " +
+                               std::to_string(clearance) + " (springs too weak for the load, or time step too large?)");
+    }
     if (std::abs(volume / reference_volume - 1.0) > kMaxVolumeChange) {
       throw SimulationDiverged("volume jump at t = " + std::to_string(t) + ": V/V0 = " + std::to_string(volume / reference_volume));
     }

@@ -7,10 +7,10 @@
 //   checkpoint.h5    atomic; written every output.checkpoint_every steps and/or
 //                    output.checkpoint_seconds of wall time, and at exit
 //   summary.json     migration velocity over output.fit_window, volume drift, timing, status
-// A run that diverges (NaN, volume jump, collapsing mesh) stops with SimulationDiverged naming the
-// cause and time; the last good checkpoint is kept and summary.json records the failure. A stop
-// request (SIGINT/SIGTERM, base/stop_request.hpp) ends the run after the current step with a
-// checkpoint there and summary status "interrupted", and throws Interrupted.
+// A run that diverges (NaN, volume jump, collapsing mesh, sphere on the membrane) stops with
+// SimulationDiverged naming the cause and time; the last good checkpoint is kept and summary.json
+// records the failure. A stop request (SIGINT/SIGTERM, base/stop_request.hpp) ends the run after
+// the current step with a checkpoint there and summary status "interrupted", and throws Interrupted.
 #include <filesystem>
 #include <functional>
 #include <optional>

@@ -110,3 +110,11 @@ def test_sphere_geometry():
     assert m.taylor_parameter() == pytest.approx(0.0, abs=1e-6)
     a1, a2 = capsflow.spheroid_axes(3.0)
     assert a1 / a2 == pytest.approx(3.0) and a1 * a2 * a2 == pytest.approx(1.0)
+
+
+def test_signed_distance_is_positive_inside_and_negative_outside(sphere):
+    # The inscribed level-2 polyhedron lies within 1e-2 of the unit sphere, inside it.
+    assert 0.49 < sphere.signed_distance([0.0, 0.0, 0.5]) < 0.5
+    assert -0.51 < sphere.signed_distance([0.0, 1.5, 0.0]) <= -0.5  # a node lies on the y axis
+    with pytest.raises(ValueError):
+        sphere.signed_distance([0.0, 1.0])

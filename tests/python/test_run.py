@@ -94,6 +94,8 @@ def test_stepper_reproduces_the_trajectory_rows_bitwise(tiny_config, python_run)
         np.testing.assert_array_equal(row["volume_centre"], [table["xc"][i], table["yc"][i], table["zc"][i]])
         np.testing.assert_array_equal(row["sphere_centre"], [table["xr"][i], table["yr"][i], table["zr"][i]])
         assert row["volume"] == table["volume"][i] and row["taylor"] == table["taylor"][i]
+        assert row["clearance"] == table["clearance"][i]
+        assert 0.0 < row["clearance"] < 0.5
         np.testing.assert_array_equal(row["alpha"], [table["alpha_x"][i], table["alpha_y"][i], table["alpha_z"][i]])
 
 

@@ -11,7 +11,7 @@ add_test(NAME run.ShippedConfigsAndSweepsValidate
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_configs_test.sh $<TARGET_FILE:capsflow> ${PROJECT_SOURCE_DIR}/examples)
 set_tests_properties(run.ShippedConfigsAndSweepsValidate PROPERTIES LABELS integration TIMEOUT 120)
 capsflow_add_test(run_unit_tests LABEL unit
-  SOURCES sweep_and_analysis_test.cpp ensemble_rank_share_test.cpp initial_state_test.cpp
+  SOURCES sweep_and_analysis_test.cpp ensemble_rank_share_test.cpp initial_state_test.cpp sphere_clearance_test.cpp
   LIBS capsflow_run)
 if(CAPSFLOW_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
