@@ -6,6 +6,13 @@
 
 namespace capsflow {
 
+// The sphere's turn from its reference orientation as a rotation vector (angle in [0, pi] times
+// the unit axis): the slow rotational modes of the suspension (pitch, twist) in one number each.
+inline Eigen::Vector3d sphere_rotation_vector(const Eigen::Quaterniond& orientation) {
+  const Eigen::AngleAxisd turn(orientation);
+  return turn.angle() * turn.axis();
+}
+
 class CapsuleStateLayout {
  public:
   explicit CapsuleStateLayout(Eigen::Index membrane_nodes) : n_(membrane_nodes) {}

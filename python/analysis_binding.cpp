@@ -199,7 +199,8 @@ r_c(t) over [window_start, window_end] (paper: 15..50). t: (n,), centre: (3, n).
       py::arg("path"),
       "trajectory.csv as {column: float64 array}: step, t, xc yc zc (volume centre), xr yr zr (sphere\n"
       "centre), volume, area, taylor, max_tension, alpha_x alpha_y alpha_z, major_axis_x major_axis_y\n"
-      "major_axis_z, clearance (files written before stop 24 lack it).");
+      "major_axis_z, clearance, sphere_turn_x sphere_turn_y sphere_turn_z (files written before stop 24\n"
+      "lack the last four).");
 }
 
 }  // namespace capsflow::python

@@ -96,6 +96,7 @@ struct Simulation : Serialised {
     d["taylor"] = taylor_parameter(membrane);
     d["max_tension"] = tensions.maxCoeff();
     d["clearance"] = m.sphere_clearance(y);
+    d["sphere_turn"] = to_numpy(sphere_rotation_vector(m.layout().orientation(y)));
     if (python_acceleration.is_none()) {
       d["alpha"] = to_numpy(forcing.alpha(step, 0.0));
     } else {
@@ -236,7 +237,8 @@ orientation (w, x, y, z), model (the CapsuleModel), config.)doc")
         return s.observables();
       },
            "dict: step, t, volume_centre (3,), sphere_centre (3,), volume, area, taylor, max_tension,\n"
-           "clearance (sphere surface to membrane; NaN without a sphere), alpha (3,; None with a Python\n"
+           "clearance (sphere surface to membrane; NaN without a sphere), sphere_turn (3,; rotation vector\n"
+           "of the sphere from its reference orientation, radians), alpha (3,; None with a Python\n"
            "acceleration), as in trajectory.csv.")
       .def(
           "body_acceleration",

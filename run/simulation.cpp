@@ -38,7 +38,8 @@ const std::vector<std::string> kRigidVelocityColumns{"step", "t", "vx", "vy", "v
 
 const std::vector<std::string> kTrajectoryColumns{
     "step", "t", "xc", "yc", "zc", "xr", "yr", "zr", "volume", "area", "taylor", "max_tension",
-    "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z", "clearance"};
+    "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z", "clearance",
+    "sphere_turn_x", "sphere_turn_y", "sphere_turn_z"};
 
 void prepare_directory(const RunOptions& options) {
   const fs::path& dir = options.out_dir;
@@ -252,9 +253,10 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
     Vec3 major = ellipsoid.directions.col(2);
     if (major[static_cast<int>(config.capsule.axis)] < 0.0) major = -major;  // sign convention: along the reference axis
     const double clearance = model.sphere_clearance(state);
+    const Vec3 turn = sphere_rotation_vector(layout.orientation(state));
     trajectory.append(n, {static_cast<double>(n) * dt, rc.x(), rc.y(), rc.z(), xr.x(), xr.y(), xr.z(), volume,
                           surface_area(membrane), taylor, tensions.maxCoeff(), alpha.x(), alpha.y(), alpha.z(),
-                          major.x(), major.y(), major.z(), clearance});
+                          major.x(), major.y(), major.z(), clearance, turn.x(), turn.y(), turn.z()});
     const double t = static_cast<double>(n) * dt;
     if (clearance <= 0.0) {  // false for NaN (no sphere)
       throw SimulationDiverged("the sphere reached the membrane at t = " + std::to_string(t) + ": clearance " +

@@ -6,6 +6,8 @@ besides the migration velocity (docs/reproduction.md, "Stop 24"). Per run, over 
   the sphere's centre, minus a_r from summary.json);
 - the sphere's offset from the volume centre, x_r - r_c, per component (mean, standard deviation);
 - the major axis' tilt: its angle from the reference axis towards z, in degrees (mean, std);
+- the sphere's turn from its reference orientation (trajectory.csv's sphere_turn_*, as degrees
+  per component; absent before stop 24): the pitch and twist that the springs resist only weakly;
 - Taylor's D and the largest principal tension (means);
 - u_z, the least-squares slope of z_c over the window.
 
@@ -62,6 +64,11 @@ def slow_variables(capsflow, run, window):
         out[f"offset_{c}"] = {"mean": float(offset.mean()), "std": float(offset.std())}
     tilt = tilt_degrees(trajectory, axis)[inside]
     out["tilt_degrees"] = {"mean": float(tilt.mean()), "std": float(tilt.std())}
+    if "sphere_turn_x" in trajectory:
+        for c in "xyz":
+            turn = np.degrees(trajectory[f"sphere_turn_{c}"][inside])
+            out[f"turn_{c}_degrees"] = {"mean": float(turn.mean()), "std": float(turn.std()),
+                                        "mean_abs": float(np.abs(turn).mean())}
     out["taylor_mean"] = float(trajectory["taylor"][inside].mean())
     out["max_tension_mean"] = float(trajectory["max_tension"][inside].mean())
     out["u_z"] = float(np.polyfit(t[inside], trajectory["zc"][inside], 1)[0])
@@ -85,13 +92,15 @@ def main():
         return
     print(f"window {window[0]:g}-{window[1]:g}; offsets x_r - r_c and tilt: mean (std)")
     print(f"{'run':40s} {'clear.mean':>10s} {'min':>8s} {'offset x':>17s} {'offset z':>17s} "
-          f"{'tilt deg':>15s} {'D':>7s} {'u_z':>10s}")
+          f"{'tilt deg':>15s} {'turn y deg':>16s} {'D':>7s} {'u_z':>10s}")
     for r in rows:
         print(f"{r['run'][-40:]:40s} {r['clearance']['mean']:10.4f} {r['clearance']['min']:8.4f} "
               f"{r['offset_x']['mean']:8.4f} ({r['offset_x']['std']:.4f}) "
               f"{r['offset_z']['mean']:8.4f} ({r['offset_z']['std']:.4f}) "
               f"{r['tilt_degrees']['mean']:7.3f} ({r['tilt_degrees']['std']:.3f}) "
-              f"{r['taylor_mean']:7.4f} {r['u_z']:10.3e}")
+              + (f"{r['turn_y_degrees']['mean']:7.2f} ({r['turn_y_degrees']['std']:.2f}) " if "turn_y_degrees" in r
+                 else f"{'-':>16s} ")
+              + f"{r['taylor_mean']:7.4f} {r['u_z']:10.3e}")
 
 
 if __name__ == "__main__":

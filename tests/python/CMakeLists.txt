@@ -6,7 +6,8 @@ set(CAPSFLOW_PYTEST_FILES
   test_analysis.py
   test_near_field_options_study.py
   test_rigid_torque_split.py
-  test_rest_state.py)
+  test_rest_state.py
+  test_slow_variables.py)
 foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
   get_filename_component(stem ${file} NAME_WE)
   add_test(NAME python.${stem}

@@ -96,6 +96,7 @@ def test_stepper_reproduces_the_trajectory_rows_bitwise(tiny_config, python_run)
         assert row["volume"] == table["volume"][i] and row["taylor"] == table["taylor"][i]
         assert row["clearance"] == table["clearance"][i]
         assert 0.0 < row["clearance"] < 0.5
+        np.testing.assert_array_equal(row["sphere_turn"], [table[f"sphere_turn_{c}"][i] for c in "xyz"])
         np.testing.assert_array_equal(row["alpha"], [table["alpha_x"][i], table["alpha_y"][i], table["alpha_z"][i]])
 
 

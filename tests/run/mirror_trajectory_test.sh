@@ -3,7 +3,8 @@
 # trajectories. A negative amplitude flips a direction's noise series (forcing/body_acceleration.hpp),
 # so forcing.amplitude = [-10, 10, 10] is the mirror image of [10, 10, 10] with the same noise; the
 # capsule (mesh, springs, sphere) is symmetric under x -> -x. x columns must change sign, the
-# others stay, to round-off over 2,000 steps.
+# others stay (the sphere's turn: its x component stays, y and z change sign), to round-off over
+# 2,000 steps.
 set -euo pipefail
 capsflow="$1"
 work=$(mktemp -d)
@@ -18,7 +19,8 @@ import sys
 import numpy as np
 a = np.genfromtxt(sys.argv[1], delimiter=",", names=True)
 b = np.genfromtxt(sys.argv[2], delimiter=",", names=True)
-flip = {"xc", "xr", "alpha_x"}
+# The sphere's turn is an axial vector: under x -> -x its y and z components change sign.
+flip = {"xc", "xr", "alpha_x", "sphere_turn_y", "sphere_turn_z"}
 worst, moved = 0.0, 0.0
 for name in a.dtype.names:
     if name.startswith("major_axis") or name == "step":
@@ -26,7 +28,10 @@ for name in a.dtype.names:
     sign = -1.0 if name in flip else 1.0
     worst = max(worst, float(np.max(np.abs(a[name] - sign * b[name]))))
 moved = float(np.max(np.abs(a["xc"] - a["xc"][0])))
-print(f"largest mirror mismatch {worst:.2e}, x_c moved by {moved:.2e}")
+turned = float(np.max(np.abs(a["sphere_turn_y"])))
+print(f"largest mirror mismatch {worst:.2e}, x_c moved by {moved:.2e}, the sphere turned by {turned:.2e} about y")
+if turned < 1e-6:
+    sys.exit("FAIL: the sphere hardly turned, so its columns' mirror check would prove nothing")
 if moved < 1e-4:
     sys.exit("FAIL: the capsule hardly moved in x, so the test would prove nothing")
 if worst > 1e-10:

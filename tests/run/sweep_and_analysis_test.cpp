@@ -105,7 +105,8 @@ TEST_F(SweepPlanTest, RejectsUnknownKeysAndInvalidPoints) {
 TEST_F(RunAnalysisTest, RecoversKnownSlopesAndEnsembleStatistics) {
   const std::vector<double> slopes{-0.004, -0.005, -0.006, -0.005, -0.02};
   const std::vector<std::string> columns{"step", "t", "xc", "yc", "zc", "xr", "yr", "zr", "volume", "area",
-                                         "taylor", "max_tension", "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z", "clearance"};
+                                         "taylor", "max_tension", "alpha_x", "alpha_y", "alpha_z", "major_axis_x", "major_axis_y", "major_axis_z", "clearance",
+                                         "sphere_turn_x", "sphere_turn_y", "sphere_turn_z"};
   for (std::size_t k = 0; k < slopes.size(); ++k) {
     const fs::path run = realization_directory(dir_, k);
     fs::create_directories(run);
@@ -113,7 +114,7 @@ TEST_F(RunAnalysisTest, RecoversKnownSlopesAndEnsembleStatistics) {
     for (int n = 0; n <= 500; ++n) {
       const double t = 0.1 * n;
       const double wiggle = 1e-4 * ((n % 2) ? 1.0 : -1.0);
-      writer.append(n, {t, 0.001 * t, wiggle, slopes[k] * t + wiggle, 0, 0, 0, 4.18, 13, 0.5, 0.1, 0, 0, 0, 0, 0, 1, 0.2});
+      writer.append(n, {t, 0.001 * t, wiggle, slopes[k] * t + wiggle, 0, 0, 0, 4.18, 13, 0.5, 0.1, 0, 0, 0, 0, 0, 1, 0.2, 0, 0, 0});
     }
     writer.flush();
     std::ofstream(run / "summary.json") << "{\"status\": \"completed\"}\n";

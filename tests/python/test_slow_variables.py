@@ -1,0 +1,63 @@
+"""scripts/slow_variables.py (docs/reproduction.md, stop 24): on a short run along the long axis
+its clearance and sphere-turn statistics are the trajectory's, the snapshot fallback for folders
+without the clearance column reproduces that column at the snapshots' times, and u_z is the
+least-squares slope."""
+import csv
+import pathlib
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import capsflow
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts"))
+import slow_variables as sv  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def axial_run(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("slow") / "run"
+    overrides = ["mesh.membrane_level=1", "mesh.sphere_level=0", "time.dt=1e-3", "time.t_end=0.4",
+                 "capsule.axis=x", "forcing.type=sinusoidal", "forcing.amplitude=[10,0,0]",
+                 "forcing.period=0.2", "output.trajectory_every=10", "output.snapshot_every=50",
+                 "output.fit_window=[0,0.4]"]
+    command = [cli, "run", "--out", str(out), "--quiet"]
+    for o in overrides:
+        command += ["--set", o]
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, timeout=120)
+    return out
+
+
+def test_statistics_are_the_trajectorys(axial_run):
+    r = sv.slow_variables(capsflow, str(axial_run), (0.1, 0.4))
+    t = capsflow.read_trajectory(axial_run / "trajectory.csv")
+    inside = (t["t"] >= 0.1) & (t["t"] <= 0.4)
+    assert r["rows"] == inside.sum() == 31
+    assert r["clearance"]["mean"] == pytest.approx(t["clearance"][inside].mean(), rel=1e-14)
+    assert 0.0 < r["clearance"]["min"] < r["clearance"]["mean"] < 0.5
+    turn = np.degrees(t["sphere_turn_y"][inside])
+    assert r["turn_y_degrees"]["std"] == pytest.approx(turn.std(), rel=1e-14)
+    assert r["turn_y_degrees"]["mean_abs"] > 0.1  # the forcing along the axis pitches the sphere
+    assert abs(r["turn_x_degrees"]["mean_abs"]) < 1e-9  # and keeps the y-mirror symmetry
+    assert r["u_z"] == pytest.approx(np.polyfit(t["t"][inside], t["zc"][inside], 1)[0], rel=1e-12)
+
+
+def test_snapshot_fallback_reproduces_the_clearance_column(axial_run, tmp_path):
+    old = tmp_path / "old"
+    shutil.copytree(axial_run, old)
+    with open(axial_run / "trajectory.csv") as f:
+        rows = list(csv.reader(f))
+    keep = [i for i, name in enumerate(rows[0]) if name != "clearance" and not name.startswith("sphere_turn")]
+    with open(old / "trajectory.csv", "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows([[row[i] for i in keep] for row in rows])
+    table = capsflow.read_trajectory(old / "trajectory.csv")
+    assert "clearance" not in table
+    times, values = sv.clearance_series(capsflow, str(old), table)
+    column = capsflow.read_trajectory(axial_run / "trajectory.csv")
+    np.testing.assert_allclose(times, np.arange(9) * 0.05, rtol=0, atol=1e-15)
+    expected = np.interp(times, column["t"], column["clearance"])  # the snapshots' times are rows
+    np.testing.assert_allclose(values, expected, rtol=0, atol=1e-12)
+    assert "turn_y_degrees" not in sv.slow_variables(capsflow, str(old), (0.1, 0.4))
