@@ -7,7 +7,8 @@ set(CAPSFLOW_PYTEST_FILES
   test_near_field_options_study.py
   test_rigid_torque_split.py
   test_rest_state.py
-  test_slow_variables.py)
+  test_slow_variables.py
+  test_pitch_stiffness.py)
 foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
   get_filename_component(stem ${file} NAME_WE)
   add_test(NAME python.${stem}

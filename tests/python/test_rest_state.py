@@ -66,35 +66,6 @@ def test_twisted_states_lie_below_the_symmetric_one():
     assert np.linalg.norm(free["sphere_torque"]) < 1e-7
 
 
-def pitched(y, degrees):
-    """y with the sphere turned about e_y by `degrees` (q -> exp(phi e_y) q)."""
-    half = np.radians(degrees) / 2.0
-    w, x, yq, z = y[-4:]
-    c, s = np.cos(half), np.sin(half)
-    out = y.copy()
-    out[-4:] = [c * w - s * yq, c * x + s * z, c * yq + s * w, c * z - s * x]
-    return out
-
-
-def test_the_untwisted_state_is_unstable_to_the_spheres_pitch(level1):
-    # Held 2 degrees pitched about e_y (the horizontal axis across the capsule), with the membrane
-    # relaxed around it, the springs turn the sphere further: the symmetric rest state is a saddle
-    # in pitch too (docs/reproduction.md, stop 24; converged ladder -0.098, -0.176, -0.229, -0.235,
-    # -0.234 at levels 1-5 on examples/fig2a_az0.toml). With the membrane frozen the same turn is
-    # restored: the softening is the membrane's. Measured here (level 1, sphere level 0): frozen
-    # +1.099, relaxed -0.0977, energy 6.0e-5 below the symmetric state.
-    c, model, state = level1
-    turned = pitched(state["y"], 2.0)
-    frozen_torque = -model.potential_energy(turned)[1]["sphere_rotation"][1]
-    relaxed = capsflow.rest_state(c, mode="held", twist_degrees=0.0, start=turned, tolerance=1e-7)
-    k_frozen = -frozen_torque / np.radians(2.0)
-    k_relaxed = -relaxed["sphere_torque"][1] / np.radians(2.0)
-    assert k_frozen > 0.5
-    assert -0.15 < k_relaxed < -0.05
-    assert relaxed["energy"] < state["energy"]
-    assert abs(relaxed["offset"][1]) < 1e-9  # the pitch keeps the y-mirror symmetry
-
-
 def test_written_state_starts_a_run_that_stays_put(level1, tmp_path):
     c, _, state = level1
     path = tmp_path / "rest.h5"
