@@ -9,10 +9,13 @@ set(CAPSFLOW_PYTEST_FILES
   test_rest_state.py
   test_slow_variables.py
   test_pitch_stiffness.py)
+# Each file gets its own --basetemp: pytest's default /tmp/pytest-of-USER/pytest-N keeps only the
+# 3 newest N, so sessions that ctest -j runs side by side delete each other's temporary folders.
 foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
   get_filename_component(stem ${file} NAME_WE)
   add_test(NAME python.${stem}
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_${stem}
+            ${CMAKE_CURRENT_SOURCE_DIR}/${file}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(python.${stem} PROPERTIES
     LABELS integration
