@@ -4,7 +4,8 @@
 # seconds instead of an unforced settling run), then realisations 0..N-1 of horizontal noise,
 # t = 0..30, u_z fitted over 5-30, dt = 5e-4, flat sphere elements, long axis along x, volume
 # correction; sphere level 1 for membrane levels 1-2, 2 above. Then the ladder table.
-# Usage: scripts/reproduce_rest_state_ladder.sh BUILD_DIR OUT_DIR [LEVELS] [REALISATIONS]
+# Usage: [AMPLITUDE="[10,0,0]"] scripts/reproduce_rest_state_ladder.sh BUILD_DIR OUT_DIR [LEVELS] [REALISATIONS]
+#   AMPLITUDE replaces the config's forcing.amplitude (e.g. "[10,0,0]": stop 24's x-only ladder).
 #   LEVELS default "1 2 3", REALISATIONS default 2 (CPU time per realisation, one core: about
 #   2.5 min at level 1, 6 min at 2, 30 min at 3, 2-3 h at 4). Reruns skip finished realisations and
 #   resume interrupted ones from their checkpoints.
@@ -18,6 +19,7 @@ examples="$here/../examples"
 mkdir -p "$out" && cd "$out"
 export OMP_NUM_THREADS=1
 common=(--set solver.sphere_geometry=flat --set capsule.axis=x)
+forcing=(); [[ -n ${AMPLITUDE:-} ]] && forcing=(--set "forcing.amplitude=$AMPLITUDE")
 ensembles=() labels=()
 for level in "${levels[@]}"; do
   sphere=1; [[ $level -ge 3 ]] && sphere=2
@@ -33,7 +35,7 @@ for level in "${levels[@]}"; do
       --set mesh.membrane_level=$level --set mesh.sphere_level=$sphere --set time.dt=5e-4 \
       --set solver.volume_correction=true --set output.snapshot_every=0 --set time.t_end=30 \
       --set "output.fit_window=[5,30]" --set output.checkpoint_seconds=300 \
-      --set run.initial_state=$state --set run.realization=$r --quiet "${mode[@]}"
+      --set run.initial_state=$state --set run.realization=$r "${forcing[@]}" --quiet "${mode[@]}"
   done
   ensembles+=("ladder-l$level") labels+=("L$level")
 done
