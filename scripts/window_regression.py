@@ -34,13 +34,14 @@ VARIABLES = {
 
 
 def window_slopes(t, z, s, window, width):
-    """Per piece of the window: (slope of z, mean of s). Pieces with fewer than 3 rows are skipped."""
+    """Per piece of the window: (slope of z, mean of s; NaN for s = None). Pieces with fewer than
+    3 rows are skipped."""
     rows = []
     start = window[0]
     while start + width <= window[1] + 1e-9 * width:
         inside = (t >= start) & (t <= start + width)
         if inside.sum() >= 3:
-            rows.append((np.polyfit(t[inside], z[inside], 1)[0], s[inside].mean()))
+            rows.append((np.polyfit(t[inside], z[inside], 1)[0], s[inside].mean() if s is not None else np.nan))
         start += width
     return np.array(rows)
 
@@ -91,7 +92,7 @@ def main():
         slopes = []
         for run in args.runs:
             t = capsflow.read_trajectory(os.path.join(run, "trajectory.csv"))
-            slopes.append(window_slopes(t["t"], t["zc"], t["zc"], window, args.width)[:, 0])
+            slopes.append(window_slopes(t["t"], t["zc"], None, window, args.width)[:, 0])
         out = [{"coarse": a, "fine": b, **paired(sa, sb)}
                for a, b, sa, sb in zip(args.runs, args.runs[1:], slopes, slopes[1:])]
         if args.json:
