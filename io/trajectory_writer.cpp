@@ -31,7 +31,10 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path,
     if (!in) throw std::runtime_error("cannot resume: " + path_.string() + " is missing");
     std::string line;
     std::getline(in, line);
-    if (line + '\n' != header) throw std::runtime_error("cannot resume: " + path_.string() + " has other columns (written by another capsflow version? finish it with that version)");
+    if (line + '\n' != header) {
+      throw std::runtime_error("cannot resume: " + path_.string() +
+                               " has other columns (written by another capsflow version? finish it with that version)");
+    }
     while (std::getline(in, line)) {
       if (line.empty()) continue;
       if (std::stoll(line.substr(0, line.find(','))) > resume_step) break;

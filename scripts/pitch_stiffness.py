@@ -23,23 +23,18 @@ TOLERANCE = {1: 1e-5, 2: 1e-5, 3: 1e-5, 4: 3e-5, 5: 3e-4}
 AXES = {"x": 0, "y": 1, "z": 2}
 
 
-def turned(y, axis, radians):
-    """y with its sphere turned by `radians` about e_axis: q -> exp(phi) q."""
-    half = 0.5 * radians
-    e = np.zeros(3)
-    e[axis] = np.sin(half)
-    w1, x1, y1, z1 = np.cos(half), *e
-    w2, x2, y2, z2 = y[-4:]
-    out = y.copy()
-    out[-4:] = [w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2]
-    return out
+def turned(capsflow, y, axis, radians):
+    """y with its sphere turned by `radians` about e_axis (capsflow.turn_sphere)."""
+    rotation = np.zeros(3)
+    rotation[axis] = radians
+    return capsflow.turn_sphere(y, rotation)
 
 
-def frozen_stiffness(model, y, step=1e-4):
+def frozen_stiffness(capsflow, model, y, step=1e-4):
     """Diagonal of d^2 U / d phi^2 about e_x, e_y, e_z, nothing else moving."""
     gradient = lambda state, a: model.potential_energy(state)[1]["sphere_rotation"][a]  # noqa: E731
-    return [(gradient(turned(y, a, step), a) - gradient(turned(y, a, -step), a)) / (2.0 * step) for a in range(3)]
+    return [(gradient(turned(capsflow, y, a, step), a) - gradient(turned(capsflow, y, a, -step), a)) / (2.0 * step)
+            for a in range(3)]
 
 
 def level_stiffness(capsflow, config_path, level, overrides, axis, degrees):
@@ -50,10 +45,11 @@ def level_stiffness(capsflow, config_path, level, overrides, axis, degrees):
     tolerance = TOLERANCE.get(level, 3e-4)
     symmetric = capsflow.rest_state(config, mode="symmetric", tolerance=tolerance)
     theta = np.radians(degrees)
-    held = capsflow.rest_state(config, mode="held", twist_degrees=0.0, start=turned(symmetric["y"], axis, theta),
+    start = turned(capsflow, symmetric["y"], axis, theta)
+    held = capsflow.rest_state(config, mode="held", twist_degrees=0.0, start=start,
                                tolerance=tolerance)
     return {"level": level, "sag": float(symmetric["offset"][2]),
-            "frozen": [float(k) for k in frozen_stiffness(model, symmetric["y"])],
+            "frozen": [float(k) for k in frozen_stiffness(capsflow, model, symmetric["y"])],
             "relaxed": -float(held["sphere_torque"][axis]) / theta,
             "energy_drop": float(held["energy"] - symmetric["energy"])}
 

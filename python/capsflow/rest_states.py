@@ -74,6 +74,15 @@ def _matrix_of(q):
     return Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
 
 
+def turn_sphere(y, rotation_vector):
+    """The state y with its sphere turned about its centre by rotation_vector (angle times unit
+    axis, radians): q -> exp(rotation_vector) q, the convention of the potential energy's
+    "sphere_rotation" gradient. Membrane and sphere centre are left as they are."""
+    out = np.array(y, dtype=float)
+    out[-4:] = _quaternion_of(_rotation_matrix(np.asarray(rotation_vector, dtype=float)) @ _matrix_of(out[-4:]))
+    return out
+
+
 def _mirror(reference_nodes, normal_axis):
     """Node permutation of the mirror x_k -> -x_k (k = normal_axis); ValueError if the mesh lacks it."""
     from scipy.spatial import cKDTree

@@ -1,10 +1,9 @@
 """scripts/pitch_stiffness.py (docs/reproduction.md, stop 24): the untwisted rest state is
 unstable to the sphere's pitch once the membrane relaxes around it, while the springs alone
-(membrane frozen) restore it; and the script's turn is the rotation it says."""
+(membrane frozen) restore it."""
 import pathlib
 import sys
 
-import numpy as np
 import pytest
 
 import capsflow
@@ -13,17 +12,6 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts"))
 import pitch_stiffness as ps  # noqa: E402
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-
-
-def test_turn_composes_a_rotation_about_the_axis():
-    y = np.zeros(10)
-    y[-4:] = [np.cos(0.2), 0.0, 0.0, np.sin(0.2)]  # 0.4 rad about e_z
-    out = ps.turned(y, 1, 0.3)
-    w, x, yq, z = out[-4:]
-    # exp(0.3 e_y) exp(0.4 e_z): unit, angle from w, and back again with the inverse turn
-    assert np.hypot(np.hypot(w, x), np.hypot(yq, z)) == pytest.approx(1.0, abs=1e-15)
-    assert w == pytest.approx(np.cos(0.15) * np.cos(0.2), abs=1e-15)
-    np.testing.assert_allclose(ps.turned(out, 1, -0.3)[-4:], y[-4:], atol=1e-15)
 
 
 def test_the_untwisted_state_is_unstable_to_the_spheres_pitch():

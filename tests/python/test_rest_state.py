@@ -91,6 +91,17 @@ def test_left_jacobian_maps_a_rotation_vector_step_to_a_space_rotation():
     assert np.allclose(small, rest_states._left_jacobian(w) @ d, rtol=0, atol=1e-12)
 
 
+def test_turn_sphere_composes_a_space_rotation():
+    y = np.zeros(10)
+    y[-4:] = [np.cos(0.2), 0.0, 0.0, np.sin(0.2)]  # 0.4 rad about e_z
+    out = capsflow.turn_sphere(y, [0.0, 0.3, 0.0])
+    # The quaternion product exp(0.3 e_y) exp(0.4 e_z), written out.
+    c1, s1, c2, s2 = np.cos(0.15), np.sin(0.15), np.cos(0.2), np.sin(0.2)
+    np.testing.assert_allclose(out[-4:], [c1 * c2, s1 * s2, s1 * c2, c1 * s2], atol=1e-15)
+    np.testing.assert_array_equal(out[:-4], y[:-4])
+    np.testing.assert_allclose(capsflow.turn_sphere(out, [0.0, -0.3, 0.0])[-4:], y[-4:], atol=1e-15)
+
+
 def test_bad_arguments_are_refused():
     c = config(1)
     with pytest.raises(ValueError, match="twist_degrees needs mode"):

@@ -65,7 +65,10 @@ TEST_F(SphereClearanceTest, ASphereThatReachesTheMembraneStopsTheRun) {
   ASSERT_GT(clearance.size(), 100u);
   EXPECT_LE(clearance.back(), 0.0);
   EXPECT_GT(clearance[clearance.size() - 2], 0.0);
-  EXPECT_GT(clearance.front(), 0.35);  // a2 - a_r = 0.443 less level 1's chordal gap
+  // The first row is the model's clearance of the initial state (0.398 at level 1: a2 - a_r = 0.443
+  // less the chordal gap).
+  const CapsuleModel model(make_capsule_setup(config));
+  EXPECT_EQ(clearance.front(), model.sphere_clearance(model.initial_state()));
   EXPECT_LT(table.column("t").back(), 8.0);
 }
 
