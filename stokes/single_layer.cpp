@@ -482,12 +482,23 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       }
     };
     w.close_grid.for_each_run(x, 2, [&](int begin, int end) {
-      for (int k = begin; k < end; ++k) {
-        const double dx = x.x() - w.cx[k], dy = x.y() - w.cy[k], dz = x.z() - w.cz[k];
-        const double d2 = dx * dx + dy * dy + dz * dz;
-        // Neither close nor containing the target (its vertices lie within one diameter of the
-        // centroid): the common case, decided first.
-        if (d2 < close2 * w.cdiam2[k]) close_element(w.close_grid.items()[k], d2);
+      // Neither close nor containing the target (its vertices lie within one diameter of the
+      // centroid) is the common case, decided first and without a branch: which candidates pass
+      // is irregular, and the mispredicted branch cost more than the test (stop 25).
+      constexpr int kChunk = 64;
+      std::array<int, kChunk> passed;
+      std::array<double, kChunk> passed_d2;
+      for (int chunk = begin; chunk < end; chunk += kChunk) {
+        const int stop = std::min(end, chunk + kChunk);
+        int count = 0;
+        for (int k = chunk; k < stop; ++k) {
+          const double dx = x.x() - w.cx[k], dy = x.y() - w.cy[k], dz = x.z() - w.cz[k];
+          const double d2 = dx * dx + dy * dy + dz * dz;
+          passed[count] = k;
+          passed_d2[count] = d2;
+          count += d2 < close2 * w.cdiam2[k];
+        }
+        for (int q = 0; q < count; ++q) close_element(w.close_grid.items()[passed[q]], passed_d2[q]);
       }
     });
     if (!removed.empty()) {
