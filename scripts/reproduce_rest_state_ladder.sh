@@ -4,8 +4,10 @@
 # seconds instead of an unforced settling run), then realisations 0..N-1 of horizontal noise,
 # t = 0..30, u_z fitted over 5-30, dt = 5e-4, flat sphere elements, long axis along x, volume
 # correction; sphere level 1 for membrane levels 1-2, 2 above. Then the ladder table.
-# Usage: [AMPLITUDE="[10,0,0]"] scripts/reproduce_rest_state_ladder.sh BUILD_DIR OUT_DIR [LEVELS] [REALISATIONS]
+# Usage: [AMPLITUDE="[10,0,0]"] [TWIST=-14.6] scripts/reproduce_rest_state_ladder.sh BUILD_DIR OUT_DIR [LEVELS] [REALISATIONS]
 #   AMPLITUDE replaces the config's forcing.amplitude (e.g. "[10,0,0]": stop 24's x-only ladder).
+#   TWIST starts from the twisted rest states instead (--mode free seeded with the membrane
+#   turned by TWIST degrees: the discrete energy's minimum, stop 25), in rest-twist-l*.h5.
 #   LEVELS default "1 2 3", REALISATIONS default 2 (CPU time per realisation, one core: about
 #   2.5 min at level 1, 6 min at 2, 30 min at 3, 2-3 h at 4). Reruns skip finished realisations and
 #   resume interrupted ones from their checkpoints.
@@ -23,9 +25,12 @@ forcing=(); [[ -n ${AMPLITUDE:-} ]] && forcing=(--set "forcing.amplitude=$AMPLIT
 ensembles=() labels=()
 for level in "${levels[@]}"; do
   sphere=1; [[ $level -ge 3 ]] && sphere=2
-  state="rest-l$level.h5"
+  state="rest-l$level.h5" rest=(--mode symmetric)
+  # The free minimisation stops on round-off above level 3 before the default 1e-5 residual.
+  [[ -n ${TWIST:-} ]] && state="rest-twist-l$level.h5" rest=(--mode free --twist "$TWIST")
+  [[ -n ${TWIST:-} && $level -ge 4 ]] && rest+=(--tolerance 3e-5)
   [[ -f $state ]] || PYTHONPATH="$build/python" /usr/bin/python3 "$here/rest_state.py" \
-    "$examples/fig2a_az0.toml" --out "$state" --mode symmetric "${common[@]}" \
+    "$examples/fig2a_az0.toml" --out "$state" "${rest[@]}" "${common[@]}" \
     --set mesh.membrane_level=$level --set mesh.sphere_level=$sphere
   for ((r = 0; r < count; ++r)); do
     run="ladder-l$level/realization_$(printf %04d $r)"
