@@ -8,6 +8,10 @@ besides the migration velocity (docs/reproduction.md, "Stop 24"). Per run, over 
 - the major axis' tilt: its angle from the reference axis towards z, in degrees (mean, std);
 - the sphere's turn from its reference orientation (trajectory.csv's sphere_turn_*, as degrees
   per component; absent before stop 24): the pitch and twist that the springs resist only weakly;
+- the membrane's turn about the reference axis since the run's first snapshot (least-squares
+  rotation of its nodes about the volume centre, from the snapshots in the window; stop 25):
+  with the sphere's turn about that axis it separates a twist of the sphere inside the membrane
+  from a rotation of the whole capsule;
 - Taylor's D and the largest principal tension (means);
 - u_z, the least-squares slope of z_c over the window.
 
@@ -40,6 +44,30 @@ def clearance_series(capsflow, run, trajectory):
     return np.array(times), np.array(values)
 
 
+def turn_about_axis(reference, nodes, axis):
+    """Angle (radians) of the rotation about e_axis through the centroids that best maps the
+    reference nodes (N x 3) onto the nodes in least squares: atan2 of the summed cross and dot
+    products of the nodes' components across the axis."""
+    a = {"x": 0, "y": 1, "z": 2}[axis]
+    u, v = [(a + 1) % 3, (a + 2) % 3]
+    p = reference - reference.mean(axis=0)
+    q = nodes - nodes.mean(axis=0)
+    return float(np.arctan2((p[:, u] * q[:, v] - p[:, v] * q[:, u]).sum(), (p[:, u] * q[:, u] + p[:, v] * q[:, v]).sum()))
+
+
+def membrane_turn_series(capsflow, run, axis):
+    """(t, membrane's turn about e_axis since the first snapshot, radians) per snapshot."""
+    paths = sorted(glob.glob(os.path.join(run, "snapshots", "snapshot_*.h5")))
+    times, angles, reference = [], [], None
+    for path in paths:
+        snapshot = capsflow.read_snapshot(path)
+        nodes = np.asarray(snapshot["membrane"]["nodes"])
+        reference = nodes if reference is None else reference
+        times.append(float(snapshot["attributes"]["time"]))
+        angles.append(turn_about_axis(reference, nodes, axis))
+    return np.array(times), np.array(angles)
+
+
 def tilt_degrees(trajectory, axis):
     """Angle of the major axis from the reference axis towards e_z (towards e_x for axis z)."""
     along = trajectory[f"major_axis_{axis}"]
@@ -69,6 +97,11 @@ def slow_variables(capsflow, run, window):
             turn = np.degrees(trajectory[f"sphere_turn_{c}"][inside])
             out[f"turn_{c}_degrees"] = {"mean": float(turn.mean()), "std": float(turn.std()),
                                         "mean_abs": float(np.abs(turn).mean())}
+    mt, membrane_turn = membrane_turn_series(capsflow, run, axis)
+    membrane_turn = np.degrees(membrane_turn[(mt >= window[0]) & (mt <= window[1])])
+    if membrane_turn.size:
+        out["membrane_turn_degrees"] = {"mean": float(membrane_turn.mean()), "std": float(membrane_turn.std()),
+                                        "samples": int(membrane_turn.size)}
     out["taylor_mean"] = float(trajectory["taylor"][inside].mean())
     out["max_tension_mean"] = float(trajectory["max_tension"][inside].mean())
     out["u_z"] = float(np.polyfit(t[inside], trajectory["zc"][inside], 1)[0])

@@ -1,7 +1,8 @@
 """scripts/slow_variables.py (docs/reproduction.md, stop 24): on a short run along the long axis
 its clearance and sphere-turn statistics are the trajectory's, the snapshot fallback for folders
 without the clearance column reproduces that column at the snapshots' times, and u_z is the
-least-squares slope."""
+least-squares slope; the membrane's turn about the axis recovers a known rotation and is zero
+where the forcing keeps the y-mirror symmetry."""
 import csv
 import pathlib
 import shutil
@@ -61,3 +62,19 @@ def test_snapshot_fallback_reproduces_the_clearance_column(axial_run, tmp_path):
     expected = np.interp(times, column["t"], column["clearance"])  # the snapshots' times are rows
     np.testing.assert_allclose(values, expected, rtol=0, atol=1e-12)
     assert "turn_y_degrees" not in sv.slow_variables(capsflow, str(old), (0.1, 0.4))
+
+
+def test_membrane_turn_recovers_a_rotation_about_the_axis():
+    nodes = np.asarray(capsflow.prolate_spheroid(2, 3.0, "x").nodes).T + np.array([0.3, -0.2, 0.1])
+    angle = np.radians(7.5)
+    rotation = np.array([[1, 0, 0], [0, np.cos(angle), -np.sin(angle)], [0, np.sin(angle), np.cos(angle)]])
+    centre = nodes.mean(axis=0)
+    turned = (nodes - centre) @ rotation.T + centre + np.array([0.05, 0.0, -0.02])  # turned and moved
+    assert sv.turn_about_axis(nodes, turned, "x") == pytest.approx(angle, rel=1e-12)
+    assert sv.turn_about_axis(turned, nodes, "x") == pytest.approx(-angle, rel=1e-12)
+
+
+def test_axial_forcing_does_not_turn_the_membrane_about_its_axis(axial_run):
+    r = sv.slow_variables(capsflow, str(axial_run), (0.1, 0.4))
+    assert r["membrane_turn_degrees"]["samples"] == 7  # snapshots at 0.1, 0.15, ..., 0.4
+    assert abs(r["membrane_turn_degrees"]["mean"]) < 1e-9
