@@ -7,8 +7,10 @@ MODEL.md §4). The migration is quadratic in the forcing (stop 24: power 1.99), 
     u_xy = u_x + u_y + cross,
 
 where the cross term, bilinear in the independent x and y series, has zero ensemble mean: in one
-realisation it is noise. Its size per window (z_c's slope over pieces of width W) says how much of
-a single realisation's u_xy, and of its change between levels, is that noise.
+realisation it is noise, plus whatever non-additive effect one forcing has on the other's response
+(the x forcing keeps the y forcing's twist from settling, stop 25). Run at each level of a ladder
+(same realisation), it says how much of u_xy's change between levels the responses to x and y
+alone carry. The cross term's slopes over pieces of width W show its scatter within the window.
 
 Usage: scripts/superposition.py BUILD_DIR X_RUN Y_RUN XY_RUN [--window 5:30] [--width 5] [--json]"""
 import argparse
