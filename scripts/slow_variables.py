@@ -9,7 +9,7 @@ besides the migration velocity (docs/reproduction.md, "Stop 24"). Per run, over 
 - the sphere's turn from its reference orientation (trajectory.csv's sphere_turn_*, as degrees
   per component; absent before stop 24): the pitch and twist that the springs resist only weakly;
 - the membrane's turn about the reference axis since the run's first snapshot (least-squares
-  rotation of its nodes about the volume centre, from the snapshots in the window; stop 25):
+  rotation of its nodes about their centroid, from the snapshots in the window; stop 25):
   with the sphere's turn about that axis it separates a twist of the sphere inside the membrane
   from a rotation of the whole capsule;
 - Taylor's D and the largest principal tension (means);

@@ -33,7 +33,8 @@ def test_slope_and_turn_means_of_a_known_run(tmp_path):
     write_run(tmp_path / "run", 30.0)
     slope, means = hl.slope_and_turn(CAPSFLOW, str(tmp_path / "run"), (5.0, 30.0))
     assert slope == pytest.approx(-2e-4, rel=1e-9)
-    # the mean of 0.5 t over [a, a + 5) sampled every 0.01: 0.5 (a + 2.495)
+    # the mean of 0.5 t over [a, a + 5) sampled every 0.01: 0.5 (a + 2.495); the script rounds the
+    # means to 0.01 degrees, hence abs=5e-3 (half that step), not a looser physics tolerance
     assert means == pytest.approx([0.5 * (a + 2.495) for a in range(0, 30, 5)], abs=5e-3)
 
 
