@@ -1,7 +1,7 @@
 #include "model/rigid_capsule_velocity.hpp"
 
 #include "mesh/geometry.hpp"
-#include "stokes/rigid_body.hpp"
+#include "stokes/iterative_mobility.hpp"
 
 namespace capsflow {
 
@@ -10,9 +10,7 @@ RigidCapsuleVelocity rigid_capsule_velocity(const SurfaceMesh& membrane, const V
                                             const SingleLayerOptions& options) {
   const Vec3 rc = volume_centre(membrane);
   const Vec3 torque = reference_volume * (sphere_centre - rc).cross(b);
-  const RigidBody body(membrane, rc, options);
-  const RigidMotion motion =
-      body.mobility(Eigen::Matrix3Xd::Zero(3, membrane.node_count()), Vec3::Zero(), torque);
+  const RigidMotion motion = iterative_mobility(membrane, rc, Vec3::Zero(), torque, options).motion;
   return {motion.velocity, motion.angular_velocity, torque};
 }
 

@@ -17,7 +17,8 @@ struct RigidCapsuleVelocity {
   Vec3 torque;            // the applied T
 };
 
-// One dense solve at the membrane's resolution (3N + 6 unknowns).
+// One matrix-free GMRES solve at the membrane's resolution (3N + 6 unknowns,
+// stokes/iterative_mobility.hpp; throws std::runtime_error if it does not converge).
 RigidCapsuleVelocity rigid_capsule_velocity(const SurfaceMesh& membrane, const Vec3& sphere_centre,
                                             double reference_volume, const Vec3& b,
                                             const SingleLayerOptions& options = {});

@@ -8,6 +8,8 @@ add_library(capsflow_stokes
   sphere_surface.cpp
   single_layer.cpp
   rigid_body.cpp
+  surface_moments.cpp
+  iterative_mobility.cpp
   uniform_pressure.cpp)
 # Highway (Debian's libhwy-dev) for the explicit-SIMD kernels, dispatched at run time
 # (far_field.cpp, near_field.cpp, polar_rule.cpp); no fast-math flag anywhere.

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "mesh/mesh_error.hpp"
-#include "stokes/triangle_quadrature.hpp"
+#include "stokes/surface_moments.hpp"
 
 namespace capsflow {
 
@@ -33,27 +33,12 @@ RigidBody::RigidBody(const SurfaceMesh& surface, const Vec3& reference_point,
     if (!((x1 - x0).cross(x2 - x0).norm() > 0.0))
       throw MeshError("RigidBody: triangle " + std::to_string(e) + " is degenerate");
   }
-  // Force, torque and the deflation vector with the operator's own surface quadrature (Radon's
-  // 7 points: exact for these degree-2 integrands on flat elements; on the sphere for curved ones):
-  // A_j = int phi_j dS, m_j = int phi_j (x - x_ref) dS, c_j = int phi_j n dS.
-  const SingleLayerOperator::SurfacePoints quad = single_layer_.surface_points(nodes_);
-  const TriangleRule7& rule = radon_rule7();
-  nodal_area_.setZero(n);
-  first_moment_.setZero(3, n);
-  Eigen::Matrix3Xd area_vector = Eigen::Matrix3Xd::Zero(3, n);
-  for (Eigen::Index e = 0; e < tri.cols(); ++e) {
-    for (int q = 0; q < 7; ++q) {
-      const Eigen::Index i = 7 * e + q;
-      for (int k = 0; k < 3; ++k) {
-        const double w = quad.weights[i] * rule.barycentric[q][k];
-        const int j = tri(k, e);
-        nodal_area_[j] += w;
-        first_moment_.col(j) += w * (quad.points.col(i) - reference_point);
-        area_vector.col(j) += w * quad.normals.col(i);
-      }
-    }
-  }
-  const double total_area = quad.weights.sum();
+  // Force, torque and the deflation vector: A_j, m_j and c_j (surface_moments.hpp).
+  SurfaceMoments moments = surface_moments(single_layer_, nodes_, reference_point);
+  nodal_area_ = std::move(moments.nodal_area);
+  first_moment_ = std::move(moments.first_moment);
+  const Eigen::Matrix3Xd& area_vector = moments.area_vector;
+  const double total_area = moments.total_area;
 
   Eigen::MatrixXd k_mat = single_layer_.assemble_self(nodes_);
   const double a_eff = std::sqrt(total_area / (4.0 * std::numbers::pi));

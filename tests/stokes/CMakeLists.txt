@@ -10,7 +10,7 @@ capsflow_add_test(stokes_verification_tests LABEL verification
   SOURCES single_layer_verification_test.cpp uniform_pressure_test.cpp
   LIBS capsflow_stokes)
 capsflow_add_test(stokes_integration_tests LABEL integration
-  SOURCES rigid_body_test.cpp
+  SOURCES rigid_body_test.cpp iterative_mobility_test.cpp
   LIBS capsflow_stokes)
 # The `capsflow rigid` command: JSON output, and a bad option named in the error (exit code 1).
 add_test(NAME RigidCommand.JsonHasResistanceRows
