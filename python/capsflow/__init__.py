@@ -10,7 +10,7 @@ outside. A wrong shape raises ValueError, a wrong dtype TypeError.
 
 Overview (help(capsflow.X) for each):
   meshes      SurfaceMesh, icosphere, prolate_spheroid, spheroid_axes, read_mesh, write_mesh
-  Stokes      SingleLayerOperator, RigidBody, rigid_capsule_velocity
+  Stokes      SingleLayerOperator, RigidBody, iterative_mobility, rigid_capsule_velocity
   membrane    MembraneMechanics, TetherSprings, strain_energy
   system      Config, CapsuleModel, BodyAcceleration, RungeKutta, noise_lambda
   rest states rest_state (scipy L-BFGS on CapsuleModel.potential_energy), write_initial_state
@@ -36,10 +36,10 @@ from ._capsflow import (
     Config,
     ConfigError,
     MeshError,
-    RigidBody,
     Simulation,
     SimulationDiverged,
     SurfaceMesh,
+    iterative_mobility,
     read_trajectory,
 )
 
@@ -174,14 +174,13 @@ def rigid_capsule_velocity(membrane, sphere_centre, reference_volume, b, **singl
     """The "rigid-body" velocity of paper Fig. 2c (MODEL.md section 5): freeze the membrane's shape,
     treat it as a rigid body with zero force and the torque of the body forces about the volume
     centre r_c, T = V0 (x_r - r_c) x b, and solve the mobility problem. Returns the dict of
-    RigidBody.mobility (velocity of r_c, angular_velocity, traction, ...) with "torque_applied".
-    One dense LU at the membrane's resolution: use coarse meshes."""
+    RigidBody.mobility (velocity of r_c, angular_velocity, traction, ...) with "torque_applied",
+    solved matrix-free (iterative_mobility, as the runs' rigid_vz.csv)."""
     import numpy as np
 
     r_c = np.asarray(membrane.volume_centre())
     torque = reference_volume * np.cross(np.asarray(sphere_centre, dtype=float) - r_c, np.asarray(b, dtype=float))
-    body = RigidBody(membrane, r_c, **single_layer_options)
-    result = body.mobility((0.0, 0.0, 0.0), torque)
+    result = iterative_mobility(membrane, r_c, (0.0, 0.0, 0.0), torque, **single_layer_options)
     result["torque_applied"] = torque
     return result
 

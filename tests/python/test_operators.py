@@ -85,6 +85,20 @@ def test_mobility_inverts_resistance():
     np.testing.assert_allclose(body.load(motion["traction"]), np.concatenate([force, torque]), rtol=1e-8, atol=1e-10)
 
 
+
+def test_iterative_mobility_agrees_with_the_dense_one():
+    mesh = capsflow.prolate_spheroid(2, 3.0, "x")
+    force, torque = np.array([0.3, -0.2, 1.0]), np.array([0.1, 0.4, -0.2])
+    dense = capsflow.RigidBody(mesh, (0.1, 0.0, -0.1)).mobility(force, torque)
+    it = capsflow.iterative_mobility(mesh, (0.1, 0.0, -0.1), force, torque)
+    assert 0 < it["iterations"] < 200 and it["residual"] <= 1e-10
+    np.testing.assert_allclose(it["velocity"], dense["velocity"], rtol=1e-8, atol=1e-12)
+    np.testing.assert_allclose(it["angular_velocity"], dense["angular_velocity"], rtol=1e-8, atol=1e-12)
+    with pytest.raises(RuntimeError, match="after 3 iterations"):
+        capsflow.iterative_mobility(mesh, (0.0, 0.0, 0.0), force, torque, max_iterations=3)
+    with pytest.raises(ValueError, match="tolerance"):
+        capsflow.iterative_mobility(mesh, (0.0, 0.0, 0.0), force, torque, tolerance=2.0)
+
 def test_membrane_forces_balance_and_are_the_energy_gradient():
     reference = capsflow.prolate_spheroid(1, 2.0, "z")
     mech = capsflow.MembraneMechanics(reference, shear_modulus=1.0, bending_modulus=0.1)
