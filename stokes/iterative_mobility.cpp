@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "mesh/topology.hpp"
 #include "stokes/surface_moments.hpp"
 
 namespace capsflow {
@@ -121,6 +122,8 @@ IterativeMobility iterative_mobility(const SurfaceMesh& surface, const Vec3& ref
   options.validate();
   if (!reference_point.allFinite() || !force.allFinite() || !torque.allFinite())
     throw std::invalid_argument("iterative_mobility: reference_point, force and torque must be finite");
+  // The deflation and the load integrals assume a closed, outward, non-degenerate surface.
+  validate_closed_surface(surface);
   const SingleLayerOperator single_layer(surface, single_layer_options);
   const SurfaceMoments moments = surface_moments(single_layer, surface.nodes, reference_point);
   const BorderedMobilityOperator op(single_layer, surface.nodes, reference_point, moments);

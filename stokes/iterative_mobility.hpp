@@ -34,7 +34,8 @@ struct IterativeMobility {
 };
 
 // Throws std::runtime_error when GMRES stops above the tolerance (naming both and the count),
-// MeshError for a degenerate surface.
+// MeshError for a surface that is not closed, outward and free of degenerate triangles
+// (validate_closed_surface, mesh/topology.hpp).
 IterativeMobility iterative_mobility(const SurfaceMesh& surface, const Vec3& reference_point,
                                      const Vec3& force, const Vec3& torque,
                                      const SingleLayerOptions& single_layer_options = {},

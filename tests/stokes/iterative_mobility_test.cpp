@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mesh/icosphere.hpp"
+#include "mesh/mesh_error.hpp"
 #include "stokes/rigid_body.hpp"
 
 namespace capsflow {
@@ -80,6 +81,10 @@ TEST(IterativeMobility, UnconvergedSolveAndBadOptionsAreErrorsNamingTheCause) {
   EXPECT_THROW(bad.validate(), std::invalid_argument);
   EXPECT_THROW(iterative_mobility(icosphere(1), Vec3(NAN, 0, 0), Vec3::Zero(), Vec3::Zero()),
                std::invalid_argument);
+  SurfaceMesh degenerate = icosphere(1);
+  const Eigen::Vector3i t = degenerate.triangles.col(0);
+  degenerate.nodes.col(t[0]) = degenerate.nodes.col(t[1]);  // zero area, exactly
+  EXPECT_THROW(iterative_mobility(degenerate, Vec3::Zero(), Vec3(1.0, 0.0, 0.0), Vec3::Zero()), MeshError);
 }
 
 }  // namespace
