@@ -2,8 +2,6 @@
 
 #include <unsupported/Eigen/IterativeSolvers>
 
-#include <cmath>
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -38,9 +36,8 @@ class BorderedMobilityOperator : public Eigen::EigenBase<BorderedMobilityOperato
                            const Vec3& reference_point, const SurfaceMoments& moments)
       : single_layer_(single_layer), nodes_(nodes), offsets_(nodes.colwise() - reference_point),
         moments_(moments), unit_normal_(3, nodes.cols()) {
-    const double a_eff = std::sqrt(moments.total_area / (4.0 * std::numbers::pi));
-    alpha_ = 1.0 / (6.0 * std::numbers::pi * a_eff);
-    force_scale_ = a_eff / moments.total_area;
+    alpha_ = moments.deflation_coefficient();
+    force_scale_ = moments.equivalent_radius() / moments.total_area;
     torque_scale_ = 1.0 / moments.total_area;
     for (Eigen::Index j = 0; j < nodes.cols(); ++j)
       unit_normal_.col(j) = moments.area_vector.col(j).normalized();

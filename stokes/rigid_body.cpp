@@ -1,7 +1,5 @@
 #include "stokes/rigid_body.hpp"
 
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -35,14 +33,12 @@ RigidBody::RigidBody(const SurfaceMesh& surface, const Vec3& reference_point,
   }
   // Force, torque and the deflation vector: A_j, m_j and c_j (surface_moments.hpp).
   SurfaceMoments moments = surface_moments(single_layer_, nodes_, reference_point);
+  const double alpha = moments.deflation_coefficient();
   nodal_area_ = std::move(moments.nodal_area);
   first_moment_ = std::move(moments.first_moment);
   const Eigen::Matrix3Xd& area_vector = moments.area_vector;
-  const double total_area = moments.total_area;
 
   Eigen::MatrixXd k_mat = single_layer_.assemble_self(nodes_);
-  const double a_eff = std::sqrt(total_area / (4.0 * std::numbers::pi));
-  const double alpha = 1.0 / (6.0 * std::numbers::pi * a_eff);
   Eigen::VectorXd unit_normal(3 * n), area_flat(3 * n);
   for (Eigen::Index j = 0; j < n; ++j) {
     unit_normal.segment<3>(3 * j) = area_vector.col(j).normalized();

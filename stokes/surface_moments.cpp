@@ -2,6 +2,9 @@
 
 #include "stokes/triangle_quadrature.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace capsflow {
 
 SurfaceMoments surface_moments(const SingleLayerOperator& single_layer,
@@ -28,6 +31,14 @@ SurfaceMoments surface_moments(const SingleLayerOperator& single_layer,
   }
   out.total_area = quad.weights.sum();
   return out;
+}
+
+double SurfaceMoments::equivalent_radius() const {
+  return std::sqrt(total_area / (4.0 * std::numbers::pi));
+}
+
+double SurfaceMoments::deflation_coefficient() const {
+  return 1.0 / (6.0 * std::numbers::pi * equivalent_radius());
 }
 
 }  // namespace capsflow

@@ -14,6 +14,12 @@ struct SurfaceMoments {
   Eigen::Matrix3Xd first_moment;  // m_j
   Eigen::Matrix3Xd area_vector;   // c_j
   double total_area = 0.0;
+
+  // a_eff = sqrt(area / 4 pi), the radius of the sphere of the same area.
+  double equivalent_radius() const;
+  // alpha = 1 / (6 pi a_eff) of the null-space deflation K = S + alpha n c^T (rigid_body.hpp): the
+  // added eigenvalue then has the scale of S's own.
+  double deflation_coefficient() const;
 };
 
 SurfaceMoments surface_moments(const SingleLayerOperator& single_layer,

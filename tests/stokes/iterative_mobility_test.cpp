@@ -29,10 +29,11 @@ TEST(IterativeMobility, SphereMovesAsStokesSaid) {
   const Vec3 centre(0.3, -0.2, 0.5), force(1.0, -2.0, 0.5), torque(-0.3, 0.4, 1.2);
   const IterativeMobility m = iterative_mobility(icosphere(3, a, centre), centre, force, torque);
   std::printf("sphere, level 3: %d iterations, residual %.2e\n", m.iterations, m.residual);
-  // Level 3: drag error below 1e-3, torque (the polyhedron's) 6e-3 (RigidBody's tests).
-  EXPECT_LT((m.motion.velocity - force / (6 * kPi * a)).norm(), 2e-3 * force.norm() / (6 * kPi * a));
+  // Level 3: drag error 4.2e-4, torque (the polyhedron's) 5.6e-3 (RigidBody's tests, bounds 1e-3
+  // and 6e-3 here as there).
+  EXPECT_LT((m.motion.velocity - force / (6 * kPi * a)).norm(), 1e-3 * force.norm() / (6 * kPi * a));
   EXPECT_LT((m.motion.angular_velocity - torque / (8 * kPi * a * a * a)).norm(),
-            1e-2 * torque.norm() / (8 * kPi * a * a * a));
+            6e-3 * torque.norm() / (8 * kPi * a * a * a));
   // The load it reports is the one asked for, to the solver's tolerance.
   EXPECT_LT((m.motion.force - force).norm(), 1e-8 * force.norm());
   EXPECT_LT((m.motion.torque - torque).norm(), 1e-8 * torque.norm());
