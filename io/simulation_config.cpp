@@ -220,6 +220,7 @@ SimulationConfig read(const toml::table& root) {
     c.time.dt = s.number("dt", c.time.dt, 0.0, 1.0, true);
     c.time.t_end = s.number("t_end", c.time.t_end, 0.0, 1e6, true);
     c.time.integrator = parse_integrator(s.choice("integrator", integrator_name(c.time.integrator), {"rk2", "rk4"}));
+    c.time.stability_check = s.boolean("stability_check", c.time.stability_check);
     s.reject_unknown();
     if (c.time.t_end / c.time.dt > 1e10) s.fail("dt", "gives more than 1e10 steps for t_end");
     if (c.forcing.type == "random" && c.time.dt > c.forcing.tau) {
@@ -320,7 +321,8 @@ std::string to_toml(const SimulationConfig& c) {
       {"flow", toml::table{{"type", background_flow_name(c.flow.type)}, {"rate", c.flow.rate}}},
       {"time", toml::table{{"dt", c.time.dt},
                            {"t_end", c.time.t_end},
-                           {"integrator", integrator_name(c.time.integrator)}}},
+                           {"integrator", integrator_name(c.time.integrator)},
+                           {"stability_check", c.time.stability_check}}},
       {"output", toml::table{{"trajectory_every", c.output.trajectory_every},
                              {"snapshot_every", c.output.snapshot_every},
                              {"checkpoint_every", c.output.checkpoint_every},

@@ -74,6 +74,9 @@ struct TimeConfig {
   double dt = 5e-5;                       // (0, 1]
   double t_end = 50.0;                    // (0, 1e6]
   IntegratorType integrator = IntegratorType::rk2;
+  // Before the first step, estimate the capsule's stiffest rate and refuse a dt past the
+  // integrator's stability limit (run/time_step_stability.hpp).
+  bool stability_check = true;
 };
 
 // Steps from t = 0 to t_end: what a run takes and what `sweep --dry-run` reports.

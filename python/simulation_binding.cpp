@@ -19,11 +19,21 @@
 #include "run/ensemble.hpp"
 #include "run/simulation.hpp"
 #include "run/sweep.hpp"
+#include "run/time_step_stability.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace capsflow::python {
 
 namespace {
+
+py::dict stability_dict(const TimeStepStability& s) {
+  py::dict d;
+  d["stiffest_rate"] = s.stiffest_rate;
+  d["dt_times_rate"] = s.stability_number;
+  d["integrator_limit"] = s.interval;
+  d["largest_stable_dt"] = s.largest_stable_dt;
+  return d;
+}
 
 py::dict summary_dict(const RunSummary& s) {
   py::dict d;
@@ -42,6 +52,7 @@ py::dict summary_dict(const RunSummary& s) {
   d["steps_per_second"] = s.steps_per_second;
   d["steps"] = s.steps;
   d["resumed"] = s.resumed;
+  d["time_step_stability"] = s.stability ? py::object(stability_dict(*s.stability)) : py::object(py::none());
   return d;
 }
 
@@ -232,6 +243,23 @@ orientation (w, x, y, z), model (the CapsuleModel), config.)doc")
             if (PyErr_CheckSignals() != 0) throw py::error_already_set();
           },
           py::arg("steps") = 1)
+      .def(
+          "time_step_stability",
+          [](Simulation& s) {
+            TimeStepStability result;
+            {
+              py::gil_scoped_release release;
+              std::lock_guard lock(s.mutex);
+              const double t = static_cast<double>(s.step) * s.config.time.dt;
+              const Eigen::Vector3d b = s.acceleration(StageTime{s.step, 0.0, t});
+              result = assess_time_step(s.model.model, b, s.y, s.config.time);
+            }
+            return stability_dict(result);
+          },
+          "dict: stiffest_rate (estimate of max |eigenvalue| of the capsule's Jacobian at the current\n"
+          "state, 40 model evaluations), dt_times_rate, integrator_limit (2 for rk2, 2.785 for rk4) and\n"
+          "largest_stable_dt, as `capsflow run` checks before its first step (run/time_step_stability.hpp).\n"
+          "Simulation does not check by itself.")
       .def("observables", [](Simulation& s) {
         std::lock_guard lock(s.mutex);
         return s.observables();

@@ -21,6 +21,7 @@
 #include "model/capsule_model.hpp"
 #include "model/rigid_capsule_velocity.hpp"
 #include "run/capsule_from_config.hpp"
+#include "run/time_step_stability.hpp"
 #include "time/runge_kutta.hpp"
 
 namespace capsflow {
@@ -91,7 +92,16 @@ void write_summary(const fs::path& dir, const SimulationConfig& config, const Ru
       .field("volume_drift", s.volume_drift)
       .field("wall_seconds", s.wall_seconds)
       .field("steps_per_second", s.steps_per_second)
-      .field("resumed", s.resumed)
+      .field("resumed", s.resumed);
+  if (s.stability) {
+    json.key("time_step_stability").begin_object()
+        .field("stiffest_rate", s.stability->stiffest_rate)
+        .field("dt_times_rate", s.stability->stability_number)
+        .field("integrator_limit", s.stability->interval)
+        .field("largest_stable_dt", s.stability->largest_stable_dt)
+        .end_object();
+  }
+  json
       .key("derived").begin_object()
       .field("sphere_radius", c.sphere ? sphere_radius(c) : 0.0)
       .field("inner_density_ratio", rho.inner_fluid)
@@ -162,7 +172,6 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
   // Read before the run folder is touched, so that a bad initial_state leaves nothing behind.
   const bool from_saved_state = !options.resume && !config.run.initial_state.empty();
   const Eigen::VectorXd saved_state = from_saved_state ? saved_initial_state(config) : Eigen::VectorXd();
-  prepare_directory(options);
   const fs::path& dir = options.out_dir;
 
   CapsuleModel model(make_capsule_setup(config));
@@ -182,7 +191,25 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
   std::int64_t step = 0;
   double previous_wall = 0.0;
   RunSummary summary;
+  // Checked on the state the run starts from, before the run folder is touched.
+  auto check_time_step = [&] {
+    if (!config.time.stability_check) return;
+    summary.stability = assess_time_step(model, forcing.total(step, 0.0), y, config.time);
+    const TimeStepStability& s = *summary.stability;
+    if (require_stable_time_step(s, config.time)) {
+      std::fprintf(stderr,
+                   "capsflow: warning: time.dt = %.3g is %.0f %% of the %s stability limit %.3g of this capsule's "
+                   "stiffest mode; deformation can push it past (a smaller dt is safer)\n",
+                   config.time.dt, 100.0 * s.stability_number / s.interval, integrator_name(config.time.integrator),
+                   s.largest_stable_dt);
+    } else if (options.progress) {
+      std::fprintf(stderr, "time step: %.0f %% of the %s stability limit (largest stable dt %.3g)\n",
+                   100.0 * s.stability_number / s.interval, integrator_name(config.time.integrator),
+                   s.largest_stable_dt);
+    }
+  };
   if (options.resume) {
+    prepare_directory(options);
     const Checkpoint c = read_checkpoint(dir / "checkpoint.h5");
     if (c.config_toml != resolved) {
       if (!extends(c.config_toml, config)) {
@@ -194,22 +221,27 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
         throw ConfigError("--resume: time.t_end = " + std::to_string(config.time.t_end) +
                           " is before the checkpoint's t = " + std::to_string(c.step * dt));
       }
-      write_file_atomically(dir / "config.toml", [&](std::ostream& out) {
-        out << "# capsflow " << code_version() << ", resolved configuration (format 1), extended\n"
-            << resolved;
-      });
     }
     if (c.state.size() != y.size()) throw ConfigError("--resume: checkpoint state has the wrong size");
     y = c.state;
     step = c.step;
     previous_wall = c.wall_seconds;
     if (c.has_noise && forcing.noise()) forcing.noise()->restore(c.noise_step, c.noise_value);
+    check_time_step();
+    if (c.config_toml != resolved) {
+      write_file_atomically(dir / "config.toml", [&](std::ostream& out) {
+        out << "# capsflow " << code_version() << ", resolved configuration (format 1), extended\n"
+            << resolved;
+      });
+    }
     summary.resumed = true;
     if (options.progress) {
       std::fprintf(stderr, "resuming %s from step %lld (t = %.6g)\n", dir.string().c_str(),
                    static_cast<long long>(step), static_cast<double>(step) * dt);
     }
   } else {
+    check_time_step();
+    prepare_directory(options);
     write_file_atomically(dir / "config.toml", [&](std::ostream& out) {
       out << "# capsflow " << code_version() << ", resolved configuration (format 1)\n" << resolved;
     });

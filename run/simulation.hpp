@@ -19,6 +19,7 @@
 
 #include "analysis/migration_velocity.hpp"
 #include "io/simulation_config.hpp"
+#include "run/time_step_stability.hpp"
 
 namespace capsflow {
 
@@ -41,6 +42,7 @@ struct RunSummary {
   double steps_per_second = 0.0;
   std::int64_t steps = 0;
   bool resumed = false;
+  std::optional<TimeStepStability> stability;  // time.stability_check: at the run's first state
 };
 
 // Called every output row with (step, time); used by the Python binding for custom observables.

@@ -100,6 +100,16 @@ def test_stepper_reproduces_the_trajectory_rows_bitwise(tiny_config, python_run)
         np.testing.assert_array_equal(row["alpha"], [table["alpha_x"][i], table["alpha_y"][i], table["alpha_z"][i]])
 
 
+def test_time_step_stability_matches_the_run_summary(tiny_config, python_run):
+    # The same state and body acceleration as the run's check before its first step.
+    s = capsflow.Simulation(tiny_config).time_step_stability()
+    assert s == python_run[1]["time_step_stability"]
+    assert s["integrator_limit"] == 2.0
+    assert s["largest_stable_dt"] == pytest.approx(2.0 / s["stiffest_rate"], rel=1e-14)
+    assert s["dt_times_rate"] == pytest.approx(tiny_config.dt * s["stiffest_rate"], rel=1e-14)
+    assert 0.0 < s["dt_times_rate"] < 2.0
+
+
 def test_python_acceleration_equals_the_constant_forcing(tiny_config):
     a = (0.7, -0.3, 0.2)
     constant = tiny_config.with_overrides(['forcing.type="constant"', f"forcing.amplitude={list(a)}"])

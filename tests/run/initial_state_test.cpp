@@ -9,14 +9,14 @@
 #include "io/simulation_config.hpp"
 #include "io/trajectory_writer.hpp"
 #include "run/simulation.hpp"
-#include "tests/support/temp_dir.hpp"
+#include "tests/support/run_folder_test.hpp"
 
 namespace capsflow {
 namespace {
 
 namespace fs = std::filesystem;
 
-class InitialStateTest : public TempDirTest {
+class InitialStateTest : public RunFolderTest {
  protected:
   // An unforced level-1 capsule, 5e-4 per step, a trajectory row every 10 steps.
   static SimulationConfig unforced(double t_end, const std::vector<std::string>& extra = {}) {
@@ -26,12 +26,6 @@ class InitialStateTest : public TempDirTest {
                                       "output.fit_window=[0.0,0.05]", "capsule.axis=\"x\""};
     settings.insert(settings.end(), extra.begin(), extra.end());
     return parse_simulation_config("", settings);
-  }
-  RunOptions options(const std::string& name) const {
-    RunOptions o;
-    o.out_dir = dir_ / name;
-    o.progress = false;
-    return o;
   }
 };
 

@@ -1,0 +1,82 @@
+// time.stability_check: a run past the stability limit is refused before its folder is touched,
+// and the check leaves the run's results bitwise unchanged (that the limit is where the capsule
+// goes unstable: tests/model/time_step_stability_test.cpp).
+#include "run/time_step_stability.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "io/config_error.hpp"
+#include "io/simulation_config.hpp"
+#include "io/trajectory_writer.hpp"
+#include "run/capsule_from_config.hpp"
+#include "run/simulation.hpp"
+#include "tests/support/run_folder_test.hpp"
+
+namespace capsflow {
+namespace {
+
+namespace fs = std::filesystem;
+
+SimulationConfig capsule_config(int level, double dt, double t_end, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> settings{"mesh.membrane_level=" + std::to_string(level), "mesh.sphere_level=1",
+                                    "forcing.type=\"none\"", "capsule.axis=\"x\"",
+                                    "time.dt=" + std::to_string(dt), "time.t_end=" + std::to_string(t_end),
+                                    "output.trajectory_every=1", "output.snapshot_every=0",
+                                    "output.fit_window=[0.0,1.0]", "solver.sphere_geometry=\"flat\""};
+  settings.insert(settings.end(), extra.begin(), extra.end());
+  return parse_simulation_config("", settings);
+}
+
+TimeStepStability stability_of(const SimulationConfig& config) {
+  CapsuleModel model(make_capsule_setup(config));
+  return assess_time_step(model, Eigen::Vector3d(0.0, 0.0, -1.0), model.initial_state(), config.time);
+}
+
+using TimeStepCheckTest = RunFolderTest;
+
+TEST_F(TimeStepCheckTest, RefusesATimeStepPastTheLimitBeforeTouchingTheRunFolder) {
+  const double limit = stability_of(capsule_config(2, 1e-3, 1.0)).largest_stable_dt;
+  const SimulationConfig config = capsule_config(2, 1.5 * limit, 3.0 * limit);
+  try {
+    run_simulation(config, options("refused"));
+    FAIL() << "a dt 1.5 x the stability limit was accepted";
+  } catch (const ConfigError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
+    EXPECT_NE(message.find("time.stability_check"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "refused"));
+  // Switched off, the same run starts (and records no estimate).
+  SimulationConfig unchecked = config;
+  unchecked.time.stability_check = false;
+  try {
+    const RunSummary s = run_simulation(unchecked, options("unchecked"));
+    EXPECT_FALSE(s.stability);
+  } catch (const SimulationDiverged&) {
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "unchecked" / "config.toml"));
+}
+
+TEST_F(TimeStepCheckTest, LeavesTheTrajectoryBitwiseUnchangedAndIsRecorded) {
+  const SimulationConfig checked = capsule_config(1, 5e-4, 0.01);
+  SimulationConfig unchecked = checked;
+  unchecked.time.stability_check = false;
+  const RunSummary s = run_simulation(checked, options("checked"));
+  run_simulation(unchecked, options("unchecked"));
+  ASSERT_TRUE(s.stability);
+  EXPECT_NEAR(s.stability->stability_number, 5e-4 * s.stability->stiffest_rate, 1e-15);
+  EXPECT_EQ(s.stability->interval, 2.0);
+  const TrajectoryTable a = read_trajectory(dir_ / "checked" / "trajectory.csv");
+  const TrajectoryTable b = read_trajectory(dir_ / "unchecked" / "trajectory.csv");
+  for (const char* name : {"xc", "yc", "zc", "xr", "yr", "zr", "volume", "max_tension"}) {
+    const auto x = a.column(name), y = b.column(name);
+    ASSERT_EQ(x.size(), 21u);
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i], y[i]) << name << " row " << i;
+  }
+}
+
+}  // namespace
+}  // namespace capsflow
