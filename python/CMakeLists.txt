@@ -15,7 +15,7 @@ set_target_properties(capsflow_python PROPERTIES
   OUTPUT_NAME _capsflow
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/capsflow)
 
-set(CAPSFLOW_PYTHON_SOURCES capsflow/__init__.py capsflow/rest_states.py)
+set(CAPSFLOW_PYTHON_SOURCES capsflow/__init__.py capsflow/prolongation.py capsflow/rest_states.py)
 foreach(file IN LISTS CAPSFLOW_PYTHON_SOURCES)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${file}
     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${file} ${CMAKE_CURRENT_BINARY_DIR}/${file}

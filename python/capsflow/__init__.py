@@ -43,6 +43,7 @@ from ._capsflow import (
     read_trajectory,
 )
 
+from .prolongation import prolong_state  # noqa: E402,F401
 from .rest_states import rest_state, turn_sphere  # noqa: E402,F401
 
 __version__ = _capsflow.__version__

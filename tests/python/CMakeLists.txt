@@ -8,7 +8,8 @@ set(CAPSFLOW_PYTEST_FILES
   test_rigid_torque_split.py
   test_rest_state.py
   test_slow_variables.py
-  test_pitch_stiffness.py)
+  test_pitch_stiffness.py
+  test_prolongation.py)
 # Each file gets its own --basetemp: pytest's default /tmp/pytest-of-USER/pytest-N keeps only the
 # 3 newest N, so sessions that ctest -j runs side by side delete each other's temporary folders.
 foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
