@@ -12,7 +12,9 @@ add_test(NAME run.ShippedConfigsAndSweepsValidate
 set_tests_properties(run.ShippedConfigsAndSweepsValidate PROPERTIES LABELS integration TIMEOUT 120)
 capsflow_add_test(run_unit_tests LABEL unit
   SOURCES sweep_and_analysis_test.cpp ensemble_rank_share_test.cpp initial_state_test.cpp sphere_clearance_test.cpp
-    time_step_stability_test.cpp
+  LIBS capsflow_run)
+capsflow_add_test(run_integration_tests LABEL integration
+  SOURCES time_step_stability_test.cpp
   LIBS capsflow_run)
 if(CAPSFLOW_ENABLE_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)

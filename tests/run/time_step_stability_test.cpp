@@ -1,4 +1,5 @@
-// time.stability_check: a run past the stability limit is refused before its folder is touched,
+// time.stability_check: a run past the stability limit is refused before its folder is touched, a
+// run whose deformation takes it past the limit stops at a checkpoint with the last good one kept,
 // and the check leaves the run's results bitwise unchanged (that the limit is where the capsule
 // goes unstable: tests/model/time_step_stability_test.cpp).
 #include "run/time_step_stability.hpp"
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "io/simulation_config.hpp"
 #include "io/trajectory_writer.hpp"
@@ -58,6 +60,24 @@ TEST_F(TimeStepCheckTest, RefusesATimeStepPastTheLimitBeforeTouchingTheRunFolder
   } catch (const SimulationDiverged&) {
   }
   EXPECT_TRUE(fs::exists(dir_ / "unchecked" / "config.toml"));
+}
+
+// Settling under gravity raises a level-2 capsule's stiffest rate by a few per cent (3.6 % from the
+// reference shape to the rest state, docs/validation.md), so a dt 1 % inside the start's limit
+// ends up outside it: the recheck at step 100 stops the run and keeps step 50's checkpoint.
+TEST_F(TimeStepCheckTest, ARunThatDeformsPastTheLimitStopsAndKeepsTheLastGoodCheckpoint) {
+  const double start_limit = stability_of(capsule_config(2, 1e-3, 1.0)).largest_stable_dt;
+  const double dt = 0.99 * start_limit;
+  const SimulationConfig config = capsule_config(2, dt, 300 * dt, {"output.checkpoint_every=50"});
+  try {
+    run_simulation(config, options("deformed"));
+    FAIL() << "the run went on past the limit";
+  } catch (const SimulationDiverged& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("stability limit at t = "), std::string::npos) << message;
+    EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
+  }
+  EXPECT_EQ(read_checkpoint(dir_ / "deformed" / "checkpoint.h5").step, 50);
 }
 
 TEST_F(TimeStepCheckTest, LeavesTheTrajectoryBitwiseUnchangedAndIsRecorded) {
