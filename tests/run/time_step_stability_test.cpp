@@ -80,8 +80,10 @@ TEST_F(TimeStepCheckTest, ARunThatDeformsPastTheLimitStopsAndKeepsTheLastGoodChe
   EXPECT_EQ(read_checkpoint(dir_ / "deformed" / "checkpoint.h5").step, 50);
 }
 
+// With random forcing (the check samples the noise at its step) and rechecks at steps 100 and 200.
 TEST_F(TimeStepCheckTest, LeavesTheTrajectoryBitwiseUnchangedAndIsRecorded) {
-  const SimulationConfig checked = capsule_config(1, 5e-4, 0.01);
+  const SimulationConfig checked = capsule_config(
+      1, 5e-4, 0.125, {"forcing.type=\"random\"", "output.checkpoint_every=50", "output.trajectory_every=10"});
   SimulationConfig unchecked = checked;
   unchecked.time.stability_check = false;
   const RunSummary s = run_simulation(checked, options("checked"));
@@ -93,7 +95,7 @@ TEST_F(TimeStepCheckTest, LeavesTheTrajectoryBitwiseUnchangedAndIsRecorded) {
   const TrajectoryTable b = read_trajectory(dir_ / "unchecked" / "trajectory.csv");
   for (const char* name : {"xc", "yc", "zc", "xr", "yr", "zr", "volume", "max_tension"}) {
     const auto x = a.column(name), y = b.column(name);
-    ASSERT_EQ(x.size(), 21u);
+    ASSERT_EQ(x.size(), 26u);
     for (std::size_t i = 0; i < x.size(); ++i) EXPECT_EQ(x[i], y[i]) << name << " row " << i;
   }
 }
