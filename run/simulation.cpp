@@ -124,11 +124,13 @@ void summarise_trajectory(const fs::path& dir, const SimulationConfig& config, R
 }
 
 // --resume may extend a run: the checkpoint's configuration, given this run's time.t_end and
-// output.fit_window, is this run's configuration.
+// output.fit_window, is this run's configuration. time.stability_check may change too (it does
+// not change results), so a run refused on resume can be continued deliberately.
 bool extends(const std::string& checkpoint_toml, const SimulationConfig& config) {
   SimulationConfig then = parse_simulation_config(checkpoint_toml);
   then.time.t_end = config.time.t_end;
   then.output.fit_window = config.output.fit_window;
+  then.time.stability_check = config.time.stability_check;
   return to_toml(then) == to_toml(config);
 }
 
@@ -239,8 +241,8 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
     if (c.config_toml != resolved) {
       if (!extends(c.config_toml, config)) {
         throw ConfigError("--resume: the configuration differs from the one " + dir.string() +
-                          " was started with (see its config.toml); only time.t_end and "
-                          "output.fit_window may change, to extend a run");
+                          " was started with (see its config.toml); only time.t_end, "
+                          "output.fit_window and time.stability_check may change");
       }
       if (c.step > total_steps) {
         throw ConfigError("--resume: time.t_end = " + std::to_string(config.time.t_end) +

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/config_error.hpp"
+#include "model/capsule_model.hpp"
 #include "time/stiffest_rate.hpp"
 
 namespace capsflow {

@@ -4,13 +4,15 @@
 // per mesh level) decay at a rate the time step must resolve: dt |lambda| <= 2 for rk2, 2.785 for
 // rk4 (time/stiffest_rate.hpp). Past it a mode grows from round-off and either collapses the mesh
 // or, worse, saturates and leaves a run that looks sound (a level-5 run at dt 2e-4 did that:
-// docs/validation.md, "Time-step stability"). The rate is estimated at the run's first state.
+// docs/validation.md, "Time-step stability"). run/simulation.cpp estimates the rate at the
+// run's first state and again at checkpoints.
 #include <Eigen/Core>
 
 #include "io/simulation_config.hpp"
-#include "model/capsule_model.hpp"
 
 namespace capsflow {
+
+class CapsuleModel;
 
 struct TimeStepStability {
   double stiffest_rate = 0.0;      // estimate of max |lambda| of the capsule's Jacobian

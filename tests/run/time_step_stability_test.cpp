@@ -80,6 +80,25 @@ TEST_F(TimeStepCheckTest, ARunThatDeformsPastTheLimitStopsAndKeepsTheLastGoodChe
   EXPECT_EQ(read_checkpoint(dir_ / "deformed" / "checkpoint.h5").step, 50);
 }
 
+// A run whose resume the check would refuse can be continued with the check off: the switch is
+// one of the keys a resume may change.
+TEST_F(TimeStepCheckTest, ResumeMayTurnTheCheckOff) {
+  const double limit = stability_of(capsule_config(2, 1e-3, 1.0)).largest_stable_dt;
+  SimulationConfig first = capsule_config(2, 0.5 * limit, 10 * limit);
+  run_simulation(first, options("run"));
+  SimulationConfig longer = first;
+  longer.time.t_end = 20 * limit;
+  longer.time.stability_check = false;
+  RunOptions resume = options("run");
+  resume.resume = true;
+  const RunSummary s = run_simulation(longer, resume);
+  EXPECT_TRUE(s.resumed);
+  EXPECT_EQ(s.steps, 40);
+  SimulationConfig other = longer;
+  other.time.dt *= 0.5;
+  EXPECT_THROW(run_simulation(other, resume), ConfigError);
+}
+
 // With random forcing (the check samples the noise at its step) and rechecks at steps 100 and 200.
 TEST_F(TimeStepCheckTest, LeavesTheTrajectoryBitwiseUnchangedAndIsRecorded) {
   const SimulationConfig checked = capsule_config(
