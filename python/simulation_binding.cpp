@@ -143,6 +143,16 @@ void bind_simulation(py::module_& m) {
 step 0, written atomically). Runs accept it when their [mesh] and [capsule] sections equal config's.)doc");
 
   m.def(
+      "read_state",
+      [](const std::filesystem::path& path) {
+        const Checkpoint c = read_checkpoint(path);
+        return py::make_tuple(parse_simulation_config(c.config_toml, {}, path.string()), to_numpy(Eigen::VectorXd(c.state)));
+      },
+      py::arg("path"),
+      R"doc((config, y): the configuration and state stored in a checkpoint.h5 or a write_initial_state
+file (io/checkpoint.hpp), as run.initial_state reads them.)doc");
+
+  m.def(
       "_run",
       [](const SimulationConfig& config, const std::filesystem::path& out_dir, const py::object& callback,
          std::int64_t every, bool resume, bool overwrite, bool progress) {

@@ -194,45 +194,43 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
   std::int64_t step = 0;
   double previous_wall = 0.0;
   RunSummary summary;
-  // Checked on the state the run starts from, before the run folder is touched.
+  // Checked on the state the run starts from, before the run folder is touched, then again at
+  // checkpoints, at most once per kRecheckSteps steps: deformation raises the stiffest rate, and a
+  // dt that became unstable ends the run before the checkpoint replaces the last good one.
   std::int64_t last_check = 0;
   bool warned = false;
-  auto check_time_step = [&] {
-    if (!config.time.stability_check) return;
-    summary.stability = assess_time_step(model, forcing.total(step, 0.0), y, config.time);
-    last_check = step;
-    const TimeStepStability& s = *summary.stability;
-    warned = require_stable_time_step(s, config.time);
-    if (warned) {
-      std::fprintf(stderr,
-                   "capsflow: warning: time.dt = %.3g is %.0f %% of the %s stability limit %.3g of this capsule's "
-                   "stiffest mode; deformation can push it past (a smaller dt is safer)\n",
-                   config.time.dt, 100.0 * s.stability_number / s.interval, integrator_name(config.time.integrator),
-                   s.largest_stable_dt);
-    } else if (options.progress) {
-      std::fprintf(stderr, "time step: %.0f %% of the %s stability limit (largest stable dt %.3g)\n",
-                   100.0 * s.stability_number / s.interval, integrator_name(config.time.integrator),
-                   s.largest_stable_dt);
-    }
-  };
-  // Deformation shrinks elements and raises the stiffest rate (11-13 % at level 4 under the
-  // T = 0.3 forcing, docs/validation.md), so the check is repeated at checkpoints, at most once
-  // per kRecheckSteps steps: a dt that became unstable ends the run, keeping the last checkpoint.
-  auto recheck_time_step = [&] {
-    if (!config.time.stability_check || step - last_check < kRecheckSteps) return;
+  auto assess = [&] {
     last_check = step;
     const TimeStepStability s = assess_time_step(model, forcing.total(step, 0.0), y, config.time);
-    if (s.stability_number > s.interval) {
+    if (s.near_limit() && !s.unstable() && !warned) {
+      warned = true;
+      std::fprintf(stderr,
+                   "capsflow: warning: at t = %.6g time.dt = %.3g is %.0f %% of the %s stability limit %.3g of this "
+                   "capsule's stiffest mode; deformation can push it past (a smaller dt is safer)\n",
+                   step * dt, dt, 100.0 * s.stability_number / s.interval, integrator_name(config.time.integrator),
+                   s.largest_stable_dt);
+    }
+    return s;
+  };
+  auto check_time_step = [&] {
+    if (!config.time.stability_check) return;
+    summary.stability = assess();
+    require_stable_time_step(*summary.stability, config.time);
+    if (options.progress && !warned) {
+      std::fprintf(stderr, "time step: %.0f %% of the %s stability limit (largest stable dt %.3g)\n",
+                   100.0 * summary.stability->stability_number / summary.stability->interval,
+                   integrator_name(config.time.integrator), summary.stability->largest_stable_dt);
+    }
+  };
+  auto recheck_time_step = [&] {
+    if (!config.time.stability_check || step - last_check < kRecheckSteps) return;
+    const TimeStepStability s = assess();
+    if (s.unstable()) {
       throw SimulationDiverged("time step past the stability limit at t = " + std::to_string(step * dt) +
                                ": the capsule's stiffest rate rose to " + std::to_string(s.stiffest_rate) +
                                " as it deformed, so time.dt = " + std::to_string(dt) + " is above the largest stable " +
                                std::to_string(s.largest_stable_dt) +
                                "; rerun from the last checkpoint (run.initial_state) with a smaller time.dt");
-    }
-    if (s.stability_number > kStabilityMargin * s.interval && !warned) {
-      warned = true;
-      std::fprintf(stderr, "capsflow: warning: at t = %.6g time.dt = %.3g is %.0f %% of the stability limit %.3g\n",
-                   step * dt, dt, 100.0 * s.stability_number / s.interval, s.largest_stable_dt);
     }
   };
   if (options.resume) {

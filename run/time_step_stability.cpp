@@ -32,15 +32,14 @@ TimeStepStability assess_time_step(CapsuleModel& model, const Eigen::Vector3d& b
   return s;
 }
 
-bool require_stable_time_step(const TimeStepStability& s, const TimeConfig& time) {
-  if (s.stability_number > s.interval) {
+void require_stable_time_step(const TimeStepStability& s, const TimeConfig& time) {
+  if (s.unstable()) {
     throw ConfigError("time.dt = " + format_number(time.dt) + " is past the " + integrator_name(time.integrator) +
                       " stability limit of this capsule: its stiffest mode decays at rate " +
                       format_number(s.stiffest_rate) + " (the bending of its smallest elements), so dt must be in (0, " +
                       format_number(s.largest_stable_dt) + "]; " + format_number(kStabilityMargin) +
                       " of that leaves room for the deformation (time.stability_check = false runs anyway)");
   }
-  return s.stability_number > kStabilityMargin * s.interval;
 }
 
 }  // namespace capsflow

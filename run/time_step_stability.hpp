@@ -14,11 +14,18 @@ namespace capsflow {
 
 class CapsuleModel;
 
+// Warn past this fraction of the limit: deformation shrinks elements and raises the rate during a
+// run (11-13 % at level 4 under the T = 0.3 forcing, docs/validation.md).
+constexpr double kStabilityMargin = 0.75;
+
 struct TimeStepStability {
   double stiffest_rate = 0.0;      // estimate of max |lambda| of the capsule's Jacobian
   double stability_number = 0.0;   // dt x stiffest_rate
   double interval = 0.0;           // the integrator's limit for it
   double largest_stable_dt = 0.0;  // interval / stiffest_rate
+
+  bool unstable() const { return stability_number > interval; }
+  bool near_limit() const { return stability_number > kStabilityMargin * interval; }
 };
 
 // Estimates the stiffest rate of model at state y under the body acceleration b (40 evaluations
@@ -26,10 +33,7 @@ struct TimeStepStability {
 TimeStepStability assess_time_step(CapsuleModel& model, const Eigen::Vector3d& b, const Eigen::VectorXd& y,
                                    const TimeConfig& time);
 
-// Throws ConfigError naming time.dt, its stable range and time.stability_check when dt is past the
-// limit; returns true when it is within the limit but past kStabilityMargin of it (a warning:
-// deformation shrinks elements and raises the rate during a run).
-constexpr double kStabilityMargin = 0.75;
-bool require_stable_time_step(const TimeStepStability& s, const TimeConfig& time);
+// Throws ConfigError naming time.dt, its stable range and time.stability_check when s.unstable().
+void require_stable_time_step(const TimeStepStability& s, const TimeConfig& time);
 
 }  // namespace capsflow

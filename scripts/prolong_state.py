@@ -14,17 +14,7 @@ mesh.sphere_level=2). --rest-state: then minimise the energy from the carried st
 import argparse
 import sys
 
-import h5py
-import numpy as np
-
 import capsflow
-
-
-def read_state(path):
-    with h5py.File(path, "r") as f:
-        config_text = f.attrs["config"]
-        config_text = config_text.decode() if isinstance(config_text, bytes) else str(config_text)
-        return capsflow.Config(config_text, [], str(path)), np.array(f["state"][...], dtype=float)
 
 
 def main(argv=None):
@@ -40,7 +30,7 @@ def main(argv=None):
     if not (0.0 < args.tolerance < 1.0):
         parser.error(f"--tolerance must be in (0, 1), got {args.tolerance}")
     try:
-        coarse, y = read_state(args.state)
+        coarse, y = capsflow.read_state(args.state)
         level = coarse.to_dict()["mesh"]["membrane_level"]
         fine = coarse.with_overrides([f"mesh.membrane_level={level + 1}"] + args.overrides)
         y_fine = capsflow.prolong_state(coarse, y, fine)
@@ -51,7 +41,7 @@ def main(argv=None):
             y_fine = state["y"]
             report = (f"; rest state ({args.rest_state}): residual {state['residual']:.1e} after "
                       f"{state['iterations']} iterations, sphere turned {state['sphere_rotation_degrees']:.2f} deg")
-    except (OSError, KeyError, capsflow.ConfigError, ValueError, RuntimeError) as e:
+    except (capsflow.ConfigError, ValueError, RuntimeError) as e:
         print(f"prolong_state.py: {e}", file=sys.stderr)
         return 2
     capsflow.write_initial_state(args.out, fine, y_fine)

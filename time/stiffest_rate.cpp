@@ -22,9 +22,10 @@ StiffestRate estimate_stiffest_rate(const Derivative& f, const Eigen::VectorXd& 
   const double eps = 1e-6 * std::max(1.0, y.cwiseAbs().maxCoeff());
   StiffestRate result;
   for (int k = 0; k < iterations; ++k) {
-    perturbed = y + (eps / v.cwiseAbs().maxCoeff()) * v;
+    const double step = eps / v.cwiseAbs().maxCoeff();
+    perturbed = y + step * v;
     f(perturbed, when, f1);
-    jv = (f1 - f0) * (v.cwiseAbs().maxCoeff() / eps);
+    jv = (f1 - f0) / step;
     result.rate = jv.norm();
     result.rayleigh = v.dot(jv);
     result.iterations = k + 1;

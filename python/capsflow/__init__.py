@@ -40,6 +40,7 @@ from ._capsflow import (
     SimulationDiverged,
     SurfaceMesh,
     iterative_mobility,
+    read_state,
     read_trajectory,
 )
 

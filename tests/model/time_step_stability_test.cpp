@@ -55,8 +55,9 @@ double integrate_and_compare(const SimulationConfig& config, double dt, double t
 TEST(TimeStepStability, TheEstimatePredictsWhereTheCapsuleGoesUnstable) {
   const SimulationConfig config = capsule_config(3);
   const TimeStepStability s = stability_of(config);
-  EXPECT_GT(s.stiffest_rate, 100.0);  // measured 172 (sphere level 1, reference shape)
-  EXPECT_LT(s.stiffest_rate, 400.0);
+  // measured 172.1 (sphere level 1, reference shape); the seeded estimate is deterministic, the 5 %
+  // leaves room for compilers' rounding of the finite differences
+  EXPECT_NEAR(s.stiffest_rate, 172.1, 0.05 * 172.1);
   const double limit = s.largest_stable_dt, t_end = 100.0 * limit;
   CapsuleModel model(make_capsule_setup(config));
   Eigen::VectorXd reference = model.initial_state();

@@ -6,7 +6,6 @@ import pathlib
 import subprocess
 import sys
 
-import h5py
 import numpy as np
 import pytest
 
@@ -81,8 +80,15 @@ def test_script_writes_a_state_a_finer_run_accepts(tmp_path):
                                             "output.trajectory_every=1", "output.snapshot_every=0"]),
                        tmp_path / "run")
     assert run["steps"] == 2
-    with h5py.File(fine_file, "r") as f:
-        assert f["state"].shape == (3 * 162 + 7,)
+    saved_config, saved_y = capsflow.read_state(fine_file)
+    assert saved_config.to_toml() == fine.to_toml() and saved_y.shape == (3 * 162 + 7,)
+    coarse_again, y_again = capsflow.read_state(coarse_file)
+    np.testing.assert_array_equal(y_again, capsflow.CapsuleModel(coarse).initial_state())
+    with pytest.raises(RuntimeError):
+        capsflow.read_state(tmp_path / "missing.h5")
+    missing = subprocess.run([sys.executable, str(REPO / "scripts" / "prolong_state.py"), str(tmp_path / "missing.h5"),
+                              "--out", str(tmp_path / "y.h5")], capture_output=True, text=True, timeout=120)
+    assert missing.returncode == 2 and "missing.h5" in missing.stderr
     bad = subprocess.run([sys.executable, str(REPO / "scripts" / "prolong_state.py"), str(coarse_file),
                           "--out", str(tmp_path / "x.h5"), "--set", "capsule.aspect_ratio=2.0"],
                          capture_output=True, text=True, timeout=120)
