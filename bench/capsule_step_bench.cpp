@@ -1,5 +1,5 @@
 // One RK2 (Heun) step of the coupled capsule model and its parts, at membrane icosphere levels
-// 2, 3, 4 (162, 642, 2,562 nodes; the paper's resolution is level 4) with the sphere at level 2:
+// 2-5 (162, 642, 2,562, 10,242 nodes; the paper's resolution is level 4) with the sphere at level 2:
 // - CapsuleStepDouble / CapsuleStepMixed: two CapsuleModel::evaluate calls, at y and at y + dt k1
 //   (the two stages), with solver.precision = "double" / "mixed"; CapsuleStepRatio075: double with
 //   solver.subdivision_ratio = 0.75;
@@ -11,6 +11,11 @@
 //   operation, as in the pair count of far_field.hpp), the floor against which OperatorApply
 //   (apply_self at levels 3, 4, 5) is reported: counter "x_floor" = time / (N^2 ops_per_pair / peak);
 //   FmaPeakAvx2: the same with the AVX-512 targets disabled (the AVX2 kernel's floor).
+//   MembraneSelf and OperatorApply also report the near field's floor (its kernel points,
+//   SingleLayerOperator::last_near_field_work, times kNearFieldOpsPerPoint / peak, a lower bound)
+//   and x_floor against far + near floor; MembraneSelf's "step_floor_ms" is the lower bound of a
+//   whole RK2 step: two membrane self-interactions at their floor on these threads (the sphere's
+//   parts and the membrane forces not counted).
 // docs/performance.md explains the table and the command that regenerates it.
 #include <benchmark/benchmark.h>
 #include <hwy/targets.h>
@@ -129,8 +134,26 @@ struct Parts {
   }
 };
 
+// Counters of an apply_self on n nodes whose near field evaluated `work`: the far field's floor
+// (n^2 pairs), the near field's (its kernel points), both per apply on the benchmark's threads,
+// and the measured time as a multiple of their sum. Returns that floor in seconds.
+double report_floor(benchmark::State& state, double n, const NearFieldWork& work) {
+  const double peak = state.counters["threads"] * bench::fma_peak_lane_ops_per_s();
+  const double far_s = n * n * bench::kFarFieldOpsPerPair / peak;
+  const double near_s = static_cast<double>(work.kernel_points()) * bench::kNearFieldOpsPerPoint / peak;
+  state.counters["near_points_per_target"] = static_cast<double>(work.kernel_points()) / n;
+  state.counters["ball_points_per_target"] = static_cast<double>(work.ball_points) / n;
+  state.counters["piece_points_per_target"] = static_cast<double>(work.piece_points) / n;
+  state.counters["far_floor_ms"] = 1e3 * far_s;
+  state.counters["near_floor_ms"] = 1e3 * near_s;
+  state.counters["x_floor"] = benchmark::Counter(
+      far_s + near_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  return far_s + near_s;
+}
+
+// Times body(parts); returns the membrane operator's near-field work in its last call.
 template <class Body>
-void run_part(benchmark::State& state, Body&& body) {
+NearFieldWork run_part(benchmark::State& state, Body&& body) {
   set_threads(state);
   Parts parts(static_cast<int>(state.range(0)), "double");
   body(parts);
@@ -139,6 +162,7 @@ void run_part(benchmark::State& state, Body&& body) {
     benchmark::ClobberMemory();
   }
   state.counters["nodes"] = static_cast<double>(parts.x.cols());
+  return parts.membrane_op.last_near_field_work();
 }
 
 void MembraneForces(benchmark::State& state) {
@@ -163,10 +187,12 @@ void MembraneFarField(benchmark::State& state) {
 // on every call, so those benchmarks flip the density's sign each time; the membrane -> sphere
 // apply follows the self-interaction with the same sources, so it is timed prepared.
 void MembraneSelf(benchmark::State& state) {
-  run_part(state, [](Parts& q) {
+  const NearFieldWork work = run_part(state, [](Parts& q) {
     q.density = -q.density;
     q.membrane_op.apply_self(q.x, q.density, q.u_self);
   });
+  const double floor_s = report_floor(state, state.counters["nodes"], work);
+  state.counters["step_floor_ms"] = 2e3 * floor_s;
 }
 void MembraneToSphere(benchmark::State& state) {
   run_part(state, [](Parts& q) {
@@ -191,7 +217,7 @@ void SphereToMembraneFlatSphere(benchmark::State& state) {
   });
 }
 
-// apply_self on an icosphere of N nodes against the floor N^2 ops_per_pair / peak (one thread).
+// apply_self on an icosphere of N nodes against its floor (report_floor; one thread).
 void OperatorApply(benchmark::State& state) {
   set_threads(state);
   const SurfaceMesh mesh = icosphere(static_cast<int>(state.range(0)), 1.0);
@@ -204,12 +230,8 @@ void OperatorApply(benchmark::State& state) {
     benchmark::DoNotOptimize(u.data());
   }
   const double n = static_cast<double>(mesh.node_count());
-  const double threads = state.counters["threads"];
-  const double floor_s = n * n * bench::kFarFieldOpsPerPair / (threads * bench::fma_peak_lane_ops_per_s());
   state.counters["nodes"] = n;
-  state.counters["floor_ms"] = 1e3 * floor_s;
-  state.counters["x_floor"] = benchmark::Counter(
-      floor_s, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  report_floor(state, n, op.last_near_field_work());
 }
 
 void FmaPeak(benchmark::State& state) {
@@ -235,7 +257,7 @@ void FmaPeakAvx2(benchmark::State& state) {
 }
 
 void step_levels(benchmark::internal::Benchmark* b) {
-  for (int level : {2, 3, 4})
+  for (int level : {2, 3, 4, 5})
     for (int threads : {1, 0}) b->Args({level, threads});
   b->ArgNames({"level", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }

@@ -18,6 +18,15 @@ inline constexpr double kFarFieldAvx2OpsPerPair = 30.0;
 // correction (6), plus the per-chunk promotion to double, which is amortised and not counted.
 inline constexpr double kFarFieldMixedOpsPerPair = 25.0;
 
+// Vector arithmetic operations per (target lane, point) of the near field's blended sum
+// (stokes/near_field.cpp, AddBlendedStokeslets): r (3 sub), r^2 (1 mul + 2 FMA), s = r^2 / rho^2
+// (1), the inside test (2 compares) and its select (1), psi (1 sub + 3 mul + 1 FMA), rsqrt
+// estimate and correction (7), psi / r (1), r.f (1 mul + 2 FMA), psi (r.f) / r^3 (3 mul),
+// accumulation (6 FMA): 35. The flat pieces' points cost more (their positions and densities are
+// formed in registers from the corners), so points x 35 is a lower bound of the near field's
+// arithmetic; the polar rule of the target's own elements is not counted at all.
+inline constexpr double kNearFieldOpsPerPoint = 35.0;
+
 // Runs the probe (about 50 ms) and returns lane operations per second, f64 lanes.
 double measure_fma_peak();
 // The same in f32 lanes (twice the f64 rate on x86).

@@ -111,6 +111,13 @@ struct SingleLayerOperator::Workspace {
     std::vector<PointRange> runs;
   };
   std::vector<RunList> removed_runs;
+  // per OpenMP thread: the near-field work of the current call (integers, so their sum does not
+  // depend on how targets were shared out), and the last call's total
+  struct alignas(64) ThreadWork {
+    NearFieldWork work;
+  };
+  std::vector<ThreadWork> thread_work;
+  NearFieldWork last_work;
   // Radon's 7 points of every element (index 7 e + q): positions, weights w_q A_e and, for
   // apply calls, the weighted density w_q A_e f(y_q) (the close elements' removed parts are
   // summed from it in place). Used for the near elements that need no subdivision, which are most
@@ -412,7 +419,9 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     w.close_pieces.resize(omp_get_max_threads());
     w.removed_runs.resize(omp_get_max_threads());
     for (auto& list : w.removed_runs) list.runs.reserve(256);
+    w.thread_work.resize(omp_get_max_threads());
   }
+  for (auto& t : w.thread_work) t.work = NearFieldWork{};
   const double ratio2 = options_.quadrature.subdivision_ratio * options_.quadrature.subdivision_ratio;
   const double close2 = std::max(1.0, ratio2);
   const BlendedPoints points{w.px.data(), w.py.data(), w.pz.data(),
@@ -440,11 +449,16 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     // Local part psi G with every element's 7 points, minus the nodes' vertex-rule part, in one
     // vectorised sum over the points within rho (near_field.hpp).
     Vec3 acc(w.ux[t], w.uy[t], w.uz[t]);
+    NearFieldWork& work = w.thread_work[omp_get_thread_num()].work;
+    ++work.targets;
     if (!w.sphere) {
       std::array<PointRange, kMaxPointRuns> ranges;
       int range_count = 0;
       w.point_grid.for_each_run_in_ball(
-          x, rho, [&](int begin, int end) { ranges[range_count++] = {begin, end}; });
+          x, rho, [&](int begin, int end) {
+            ranges[range_count++] = {begin, end};
+            work.ball_points += end - begin;
+          });
       const std::array<double, 3> local =
           blended_point_sum(points, ranges.data(), range_count, x.x(), x.y(), x.z(), inv_rho2);
       acc += Vec3(local[0], local[1], local[2]);
@@ -466,6 +480,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
                          : triangles_(2, e) == self_node ? 2
                                                          : -1;
       if (k_self < 0 && d2 >= ratio2 * w.diameter2[e]) return;
+      work.singular_elements += k_self >= 0;
+      work.removed_points += 7;
       const Vec3 a = source_nodes.col(triangles_(0, e)), b = source_nodes.col(triangles_(1, e)),
                  c = source_nodes.col(triangles_(2, e));
       const Vec3 fa = density.col(triangles_(0, e)), fb = density.col(triangles_(1, e)),
@@ -518,9 +534,25 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
           flat_piece_sum(pieces.data(), pieces.size(), x.x(), x.y(), x.z(), inv_rho2);
       acc += Vec3(extra[0], extra[1], extra[2]);
     }
+    work.piece_points += close.size() + 8 * static_cast<std::int64_t>(pieces.size());
     velocity.col(t) = kInv8Pi * acc;
   }
+  w.last_work = NearFieldWork{};
+  for (const auto& t : w.thread_work) w.last_work += t.work;
   share_largest_capacity(w);
+}
+
+NearFieldWork& NearFieldWork::operator+=(const NearFieldWork& o) {
+  targets += o.targets;
+  ball_points += o.ball_points;
+  removed_points += o.removed_points;
+  piece_points += o.piece_points;
+  singular_elements += o.singular_elements;
+  return *this;
+}
+
+NearFieldWork SingleLayerOperator::last_near_field_work() const {
+  return work_ ? work_->last_work : NearFieldWork{};
 }
 
 void SingleLayerOperator::apply_self(const Eigen::Matrix3Xd& source_nodes,

@@ -26,6 +26,7 @@
 // Cost per call ~ N T point interactions + (number of near elements per target) x (quadrature
 // points) per target. Not re-entrant: one operator object must not be applied from two threads at
 // once (it owns the scratch buffers that make calls allocation-free once warmed up).
+#include <cstdint>
 #include <memory>
 
 #include "mesh/surface_mesh.hpp"
@@ -48,6 +49,19 @@ struct SingleLayerOptions {
 
   // Throws std::invalid_argument naming the field and its allowed range.
   void validate() const;
+};
+
+// What the near field of one apply call evaluated (docs/performance.md: the floor of the near
+// field is these points times the kernel's operations per point, bench/fma_probe.hpp). Points are
+// kernel evaluations psi G f; a flat piece counts its 7 points and the weightless eighth lane.
+struct NearFieldWork {
+  std::int64_t targets = 0;
+  std::int64_t ball_points = 0;     // blended sum: the points of the cells each ball reaches
+  std::int64_t removed_points = 0;  // the accurately integrated elements' 7-point parts
+  std::int64_t piece_points = 0;    // the close elements' adaptive pieces (8 per flat piece)
+  std::int64_t singular_elements = 0;  // elements containing the target (polar rule, not counted above)
+  std::int64_t kernel_points() const { return ball_points + removed_points + piece_points; }
+  NearFieldWork& operator+=(const NearFieldWork& o);
 };
 
 class SingleLayerOperator {
@@ -83,6 +97,9 @@ class SingleLayerOperator {
     Eigen::VectorXd weights;
   };
   SurfacePoints surface_points(const Eigen::Matrix3Xd& source_nodes) const;
+
+  // The near-field work of the last apply call (zero before the first).
+  NearFieldWork last_near_field_work() const;
 
   Eigen::Index node_count() const { return node_count_; }
   const Eigen::Matrix3Xi& triangles() const { return triangles_; }

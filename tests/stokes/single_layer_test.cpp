@@ -11,6 +11,7 @@
 
 #include "mesh/icosphere.hpp"
 #include "stokes/single_layer.hpp"
+#include "stokes/triangle_quadrature.hpp"
 #include "tests/stokes/smooth_density.hpp"
 
 // Counts global operator new calls (std::vector growth and the like; Eigen allocates with malloc
@@ -181,6 +182,71 @@ TEST(SingleLayer, WarmedUpCallsDoNotAllocate) {
   op.apply_self(moved, f, u);
   op.apply_self(mesh.nodes, f, u);
   EXPECT_EQ(g_new_calls.load(), before);
+}
+
+TEST(SingleLayer, NearFieldWorkCountsWhatTheQuadratureEvaluates) {
+  // apply_self on a spheroid: every target integrates its own elements by the polar rule (3 per
+  // triangle in all) and removes their 7-point parts; its ball sum scans at least the points
+  // (Radon's 7 per element and the nodes, near_field.hpp) strictly inside its ball, radius
+  // near_distance x the longest edge at its node, and the cell scan should not read more than
+  // 2x those. The counts are integers, the same on any number of threads.
+  const SurfaceMesh mesh = prolate_spheroid(3, 3.0, Axis::x);
+  const SingleLayerOperator op(mesh);
+  const Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
+  Eigen::Matrix3Xd u;
+  EXPECT_EQ(op.last_near_field_work().kernel_points(), 0);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  op.apply_self(mesh.nodes, f, u);
+  const NearFieldWork one = op.last_near_field_work();
+  omp_set_num_threads(2);
+  op.apply_self(mesh.nodes, -f, u);
+  const NearFieldWork two = op.last_near_field_work();
+  omp_set_num_threads(saved);
+
+  const Eigen::Index n = mesh.node_count(), m = mesh.triangle_count();
+  EXPECT_EQ(one.targets, n);
+  EXPECT_EQ(one.singular_elements, 3 * m);
+  EXPECT_EQ(one.removed_points % 7, 0);
+  EXPECT_GE(one.removed_points, 7 * 3 * m);
+  EXPECT_GT(one.piece_points, 0);
+  EXPECT_EQ(one.piece_points % 8, 0);  // flat elements: whole pieces of 8 lanes
+
+  Eigen::VectorXd node_size = Eigen::VectorXd::Zero(n);
+  std::vector<Vec3> points;
+  const TriangleRule7& rule = radon_rule7();
+  for (Eigen::Index e = 0; e < m; ++e) {
+    const Vec3 c[3] = {mesh.nodes.col(mesh.triangles(0, e)), mesh.nodes.col(mesh.triangles(1, e)),
+                       mesh.nodes.col(mesh.triangles(2, e))};
+    for (int k = 0; k < 3; ++k) {
+      const double edge = (c[(k + 1) % 3] - c[k]).norm();
+      for (int j : {k, (k + 1) % 3})
+        node_size[mesh.triangles(j, e)] = std::max(node_size[mesh.triangles(j, e)], edge);
+    }
+    for (const auto& l : rule.barycentric) points.push_back(l[0] * c[0] + l[1] * c[1] + l[2] * c[2]);
+  }
+  for (Eigen::Index j = 0; j < n; ++j) points.push_back(mesh.nodes.col(j));
+  std::int64_t inside = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double rho = op.options().near_distance * node_size[i];
+    for (const Vec3& p : points) inside += (p - mesh.nodes.col(i)).norm() < rho;
+  }
+  EXPECT_GE(one.ball_points, inside);
+  EXPECT_LE(one.ball_points, 2 * inside);  // 1.63 measured; the bounding block: 3.6
+
+  EXPECT_EQ(two.targets, one.targets);
+  EXPECT_EQ(two.ball_points, one.ball_points);
+  EXPECT_EQ(two.removed_points, one.removed_points);
+  EXPECT_EQ(two.piece_points, one.piece_points);
+  EXPECT_EQ(two.singular_elements, one.singular_elements);
+
+  // Targets far away need no near field at all.
+  Eigen::Matrix3Xd far(3, 4);
+  far.setConstant(50.0);
+  op.apply_to_points(mesh.nodes, f, far, u);
+  EXPECT_EQ(op.last_near_field_work().targets, 4);
+  EXPECT_EQ(op.last_near_field_work().kernel_points(), 0);
+  EXPECT_EQ(op.last_near_field_work().singular_elements, 0);
 }
 
 TEST(SingleLayer, RejectsWrongShapesAndOptions) {
