@@ -86,6 +86,24 @@ serialises concurrent calls from several Python threads.)doc") + kOptionsDoc).c_
            py::arg("subdivision_ratio") = 1.0, py::arg("max_subdivision_depth") = 14, py::arg("curved") = false)
       .def_property_readonly("node_count", [](const SingleLayer& s) { return s.op.node_count(); })
       .def(
+          "last_near_field_work",
+          [](const SingleLayer& s) {
+            std::lock_guard lock(s.mutex);
+            const NearFieldWork w = s.op.last_near_field_work();
+            py::dict d;
+            d["targets"] = w.targets;
+            d["ball_points"] = w.ball_points;
+            d["removed_points"] = w.removed_points;
+            d["piece_points"] = w.piece_points;
+            d["singular_elements"] = w.singular_elements;
+            d["kernel_points"] = w.kernel_points();
+            return d;
+          },
+          "What the last apply call's near field evaluated (stokes/single_layer.hpp NearFieldWork):\n"
+          "targets, kernel points of the blended ball sums, removed 7-point parts and adaptive pieces,\n"
+          "their total kernel_points, and the elements integrated by the polar rule. The near field's\n"
+          "cost is about proportional to kernel_points (docs/performance.md).")
+      .def(
           "apply_self",
           [](const SingleLayer& s, const py::object& density, const py::object& nodes) {
             const Eigen::Matrix3Xd x = nodes_or_default(s, nodes);

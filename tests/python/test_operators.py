@@ -24,6 +24,23 @@ def test_dense_matrix_reproduces_apply_self(sphere):
     np.testing.assert_allclose(matrix @ f.T.ravel(), u.T.ravel(), rtol=1e-12, atol=1e-13)
 
 
+def test_near_field_work_reports_the_last_apply(sphere):
+    # Each node integrates its own elements by the polar rule (3 per triangle); a smaller
+    # blending ball scans fewer points (about near_distance^2).
+    f = RNG.normal(size=(3, sphere.node_count))
+    work = {}
+    for rho in (3.0, 2.0):
+        op = capsflow.SingleLayerOperator(sphere, near_distance=rho)
+        op.apply_self(f)
+        work[rho] = op.last_near_field_work()
+    assert work[3.0]["targets"] == sphere.node_count
+    assert work[3.0]["singular_elements"] == 3 * sphere.triangles.shape[1]
+    assert work[3.0]["kernel_points"] == (work[3.0]["ball_points"] + work[3.0]["removed_points"]
+                                          + work[3.0]["piece_points"])
+    ratio = work[2.0]["ball_points"] / work[3.0]["ball_points"]
+    assert 0.3 < ratio < 0.6  # (2/3)^2 = 0.44 for a ball on a flat sheet of points
+
+
 def test_uniform_traction_on_a_sphere_translates_it(sphere):
     # Continuum: f = e_z on the unit sphere gives u = 2/3 e_z everywhere on it (Stokes' law,
     # F = 4 pi f, U = F / (6 pi)); the vertex-rule/blended discretisation is O(h^2), so at
