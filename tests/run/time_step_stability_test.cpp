@@ -37,29 +37,34 @@ TimeStepStability stability_of(const SimulationConfig& config) {
   return assess_time_step(model, Eigen::Vector3d(0.0, 0.0, -1.0), model.initial_state(), config.time);
 }
 
+// The message of the Error that body throws; a test failure (and "") if it throws none.
+template <class Error, class Body>
+std::string thrown_message(Body&& body) {
+  try {
+    body();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no exception was thrown";
+  return "";
+}
+
 using TimeStepCheckTest = RunFolderTest;
 
 TEST_F(TimeStepCheckTest, RefusesATimeStepPastTheLimitBeforeTouchingTheRunFolder) {
   const double limit = stability_of(capsule_config(2, 1e-3, 1.0)).largest_stable_dt;
   const SimulationConfig config = capsule_config(2, 1.5 * limit, 3.0 * limit);
-  try {
-    run_simulation(config, options("refused"));
-    FAIL() << "a dt 1.5 x the stability limit was accepted";
-  } catch (const ConfigError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
-    EXPECT_NE(message.find("time.stability_check"), std::string::npos) << message;
-  }
+  const std::string message = thrown_message<ConfigError>([&] { run_simulation(config, options("refused")); });
+  EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
+  EXPECT_NE(message.find("time.stability_check"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(dir_ / "refused"));
-  // Switched off, the same run starts (and records no estimate).
+  // Switched off, the same run goes ahead (and records no estimate): its two steps amplify the
+  // unstable mode 2.5x each, from round-off, which nothing detects.
   SimulationConfig unchecked = config;
   unchecked.time.stability_check = false;
-  try {
-    const RunSummary s = run_simulation(unchecked, options("unchecked"));
-    EXPECT_FALSE(s.stability);
-  } catch (const SimulationDiverged&) {
-  }
-  EXPECT_TRUE(fs::exists(dir_ / "unchecked" / "config.toml"));
+  const RunSummary s = run_simulation(unchecked, options("unchecked"));
+  EXPECT_EQ(s.steps, 2);
+  EXPECT_FALSE(s.stability);
 }
 
 // Settling under gravity raises a level-2 capsule's stiffest rate by a few per cent (3.6 % from the
@@ -69,14 +74,10 @@ TEST_F(TimeStepCheckTest, ARunThatDeformsPastTheLimitStopsAndKeepsTheLastGoodChe
   const double start_limit = stability_of(capsule_config(2, 1e-3, 1.0)).largest_stable_dt;
   const double dt = 0.99 * start_limit;
   const SimulationConfig config = capsule_config(2, dt, 300 * dt, {"output.checkpoint_every=50"});
-  try {
-    run_simulation(config, options("deformed"));
-    FAIL() << "the run went on past the limit";
-  } catch (const SimulationDiverged& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("stability limit at t = "), std::string::npos) << message;
-    EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
-  }
+  const std::string message =
+      thrown_message<SimulationDiverged>([&] { run_simulation(config, options("deformed")); });
+  EXPECT_NE(message.find("stability limit at t = "), std::string::npos) << message;
+  EXPECT_NE(message.find("time.dt"), std::string::npos) << message;
   EXPECT_EQ(read_checkpoint(dir_ / "deformed" / "checkpoint.h5").step, 50);
 }
 

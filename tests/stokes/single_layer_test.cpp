@@ -186,7 +186,7 @@ TEST(SingleLayer, WarmedUpCallsDoNotAllocate) {
 
 TEST(SingleLayer, NearFieldWorkCountsWhatTheQuadratureEvaluates) {
   // apply_self on a spheroid: every target integrates its own elements by the polar rule (3 per
-  // triangle in all) and removes their 7-point parts; its ball sum scans at least the points
+  // triangle in all) and the close ones adaptively, and removes their 7-point parts; its ball sum scans at least the points
   // (Radon's 7 per element and the nodes, near_field.hpp) strictly inside its ball, radius
   // near_distance x the longest edge at its node, and the cell scan should not read more than
   // 2x those. The counts are integers, the same on any number of threads.
@@ -207,8 +207,6 @@ TEST(SingleLayer, NearFieldWorkCountsWhatTheQuadratureEvaluates) {
   const Eigen::Index n = mesh.node_count(), m = mesh.triangle_count();
   EXPECT_EQ(one.targets, n);
   EXPECT_EQ(one.singular_elements, 3 * m);
-  EXPECT_EQ(one.removed_points % 7, 0);
-  EXPECT_GE(one.removed_points, 7 * 3 * m);
   EXPECT_GT(one.piece_points, 0);
   EXPECT_EQ(one.piece_points % 8, 0);  // flat elements: whole pieces of 8 lanes
 
@@ -231,6 +229,20 @@ TEST(SingleLayer, NearFieldWorkCountsWhatTheQuadratureEvaluates) {
     const double rho = op.options().near_distance * node_size[i];
     for (const Vec3& p : points) inside += (p - mesh.nodes.col(i)).norm() < rho;
   }
+  // The accurately integrated elements (removed parts, 7 points each): the target's own, and those
+  // whose centroid lies within one longest edge of it (subdivision_ratio 1).
+  std::int64_t accurate = 3 * m;
+  for (Eigen::Index e = 0; e < m; ++e) {
+    const Vec3 a = mesh.nodes.col(mesh.triangles(0, e)), b = mesh.nodes.col(mesh.triangles(1, e)),
+               c = mesh.nodes.col(mesh.triangles(2, e));
+    const double edge2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    const Vec3 centroid = (a + b + c) / 3.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const bool own = (mesh.triangles.col(e).array() == i).any();
+      accurate += !own && (mesh.nodes.col(i) - centroid).squaredNorm() < edge2;
+    }
+  }
+  EXPECT_EQ(one.removed_points, 7 * accurate);
   EXPECT_GE(one.ball_points, inside);
   EXPECT_LE(one.ball_points, 2 * inside);  // 1.63 measured; the bounding block: 3.6
 
