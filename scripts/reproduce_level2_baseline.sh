@@ -25,9 +25,12 @@ if [ ! -f settled-l2-bo1.h5 ]; then
 fi
 forced=("${level2[@]}" --set run.initial_state=settled-l2-bo1.h5 --set time.t_end=40
         --set output.fit_window=[5,40])
-# Ensembles skip finished realisations and resume interrupted ones, so rerunning continues.
-"$capsflow" run "$examples/fig2a_az0.toml" --out settled-null "${forced[@]}" --set forcing.type=none \
-  --overwrite &
+# Ensembles skip finished realisations and resume interrupted ones, so rerunning continues; the
+# unforced run is redone only if it did not complete.
+if ! grep -qs '"status": "completed"' settled-null/summary.json; then
+  "$capsflow" run "$examples/fig2a_az0.toml" --out settled-null "${forced[@]}" --set forcing.type=none \
+    --overwrite &
+fi
 "$capsflow" ensemble "$examples/fig2a_az0.toml" -n "$n_az0" --jobs 2 --out settled-az0 "${forced[@]}"
 wait
 "$capsflow" ensemble "$examples/fig2a_ax_only.toml" -n "$n_ax" --jobs 2 --out settled-ax "${forced[@]}"
