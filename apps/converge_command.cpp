@@ -55,6 +55,7 @@ void register_converge_command(CLI::App& app) {
     long long first = 0;
     int jobs = 1;
     double settle_time = 50.0;
+    std::string settle_from;
     bool quiet = false;
   };
   auto args = std::make_shared<Arguments>();
@@ -81,6 +82,9 @@ void register_converge_command(CLI::App& app) {
                   "Length of each level's unforced settling run (forcing.type = \"none\")")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--settle-from", args->settle_from,
+                  "State each settling run starts from, {level} standing for the level "
+                  "(default: the reference shape)");
   cmd->add_option("--out", args->out, "Ladder folder")->capture_default_str();
   cmd->add_option("--set", args->overrides, "Override a key: section.key=value (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
@@ -97,6 +101,7 @@ void register_converge_command(CLI::App& app) {
                  .progress = !args->quiet},
         .levels = args->levels,
         .settle_time = args->settle_time,
+        .settle_from = args->settle_from,
         .gather =
             [&mpi](std::vector<RealizationOutcome> mine) {
               return mpi.gather_outcomes(std::move(mine));

@@ -66,7 +66,8 @@ void settle_levels(const SimulationConfig& config, const ConvergenceLadderOption
   auto worker = [&] {
     omp_set_num_threads(threads_per_job);
     for (std::size_t i = next++; i < mine.size(); i = next++) {
-      const SimulationConfig settle = settle_config(config, mine[i], options.settle_time);
+      const SimulationConfig settle =
+          settle_config(config, mine[i], options.settle_time, options.settle_from);
       const fs::path dir = settle_directory(options.runs.out_dir, mine[i]);
       const auto outcomes = run_ensemble(settle, single_run(dir));
       write_ensemble_status(dir, settle, outcomes);
@@ -102,11 +103,28 @@ fs::path settled_state_path(const fs::path& ladder_dir, int level) {
   return realization_directory(settle_directory(ladder_dir, level), 0) / "checkpoint.h5";
 }
 
-SimulationConfig settle_config(const SimulationConfig& config, int level, double settle_time) {
+// settle_from with "{level}" replaced by the level; empty stays empty.
+std::string settle_start(const std::string& settle_from, int level) {
+  if (settle_from.empty()) return "";
+  const std::string key = "{level}";
+  const std::size_t at = settle_from.find(key);
+  if (at == std::string::npos)
+    throw ConfigError("--settle-from: must contain {level} (one state per level), got \"" +
+                      settle_from + "\"");
+  std::string path = settle_from;
+  path.replace(at, key.size(), std::to_string(level));
+  if (!fs::is_regular_file(path))
+    throw ConfigError("--settle-from: no state file " + path + " for level " +
+                      std::to_string(level));
+  return fs::absolute(path).string();
+}
+
+SimulationConfig settle_config(const SimulationConfig& config, int level, double settle_time,
+                               const std::string& settle_from) {
   if (!config.run.initial_state.empty())
     throw ConfigError(
-        "run.initial_state: must be empty for a ladder, which settles each level "
-        "itself (got \"" +
+        "run.initial_state: must be empty for a ladder, which settles each level itself "
+        "(start the settling runs from given states with --settle-from; got \"" +
         config.run.initial_state + "\")");
   if (!config.mesh.membrane_file.empty())
     throw ConfigError("mesh.membrane_file: must be empty for a ladder of icosphere levels");
@@ -121,6 +139,7 @@ SimulationConfig settle_config(const SimulationConfig& config, int level, double
   c.solver.volume_correction = true;
   c.output.fit_window = {0.5 * settle_time, settle_time};
   c.run.realization = 0;
+  c.run.initial_state = settle_start(settle_from, level);
   return c;
 }
 
@@ -142,7 +161,8 @@ std::vector<LadderLevelOutcome> run_convergence_ladder(const SimulationConfig& c
     if (options.levels[i] != options.levels[i - 1] + 1)
       throw ConfigError("--levels: must be consecutive and ascending, e.g. 2,3,4");
   for (int level : options.levels) {
-    settle_config(config, level, options.settle_time);  // validates before anything runs
+    settle_config(config, level, options.settle_time,
+                  options.settle_from);  // validates before anything runs
     fs::create_directories(level_directory(options.runs.out_dir, level));
   }
   settle_levels(config, options);
