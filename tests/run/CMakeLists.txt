@@ -41,3 +41,8 @@ add_test(NAME run.PinnedPhysicsUnchanged
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pinned_physics_test.py $<TARGET_FILE:capsflow>)
 set_tests_properties(run.PinnedPhysicsUnchanged PROPERTIES LABELS integration TIMEOUT 600
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=PASSIVE")
+# The atlas driver (scripts/reproduce_atlas.py) on the smallest case.
+add_test(NAME run.AtlasDriverScoresAndResumes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/atlas_smoke_test.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(run.AtlasDriverScoresAndResumes PROPERTIES LABELS integration TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")

@@ -91,4 +91,25 @@ if "$python" -c "import matplotlib" 2> /dev/null; then
   PYTHONPATH="$source_dir/python" "$python" -m capsflow_plots convergence "$work/ladder" > /dev/null
   [ -s "$work/ladder/convergence.png" ] || { echo "FAIL: no convergence.png"; exit 1; }
 fi
+
+# --settle-from: each level's settling run starts from the given state; bad patterns are refused.
+settled="$work/ladder/level_{level}/settle/realization_0000/checkpoint.h5"
+"$capsflow" converge "$work/tiny.toml" --levels 1,2 -n 1 --jobs 2 --settle-time 0.1 --quiet \
+  --out "$work/from" --settle-from "$settled" --set time.t_end=0.1 --set 'output.fit_window=[0,0.1]' \
+  --set capsule.axis=x > /dev/null 2> "$work/from.err" || { echo "FAIL: --settle-from"; cat "$work/from.err"; exit 1; }
+"$python" - "$work" <<'EOF'
+import pathlib, sys, tomllib
+work = pathlib.Path(sys.argv[1])
+for level in (1, 2):
+    start = tomllib.loads((work / f"from/level_{level}/settle/realization_0000/config.toml").read_text())["run"]["initial_state"]
+    assert start == str(work / f"ladder/level_{level}/settle/realization_0000/checkpoint.h5"), start
+EOF
+for bad in "$work/nowhere_{level}.h5" "$work/ladder/level_1/settle/realization_0000/checkpoint.h5"; do
+  if "$capsflow" converge "$work/tiny.toml" --levels 1,2 --out "$work/bad" --settle-from "$bad" \
+       > /dev/null 2> "$work/bad.err"; then
+    echo "FAIL: --settle-from $bad accepted"; exit 1
+  fi
+  grep -q -- "--settle-from" "$work/bad.err" || { echo "FAIL: message"; cat "$work/bad.err"; exit 1; }
+  [ ! -e "$work/bad/level_1/settle" ] || { echo "FAIL: a refused ladder wrote runs"; exit 1; }
+done
 echo "PASS: converge ladder consistent with its runs, resumable, analysable"
