@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "forcing/background_flow.hpp"
+#include "membrane/tether_parameters.hpp"
 #include "mesh/axis.hpp"
 #include "time/runge_kutta.hpp"
 
@@ -43,6 +44,12 @@ CAPSFLOW_CHOICES(SpontaneousCurvatureMode, {SpontaneousCurvatureMode::reference,
                  {SpontaneousCurvatureMode::zero, "zero"})
 CAPSFLOW_CHOICES(SpringBandEdge, {SpringBandEdge::nodes, "nodes"},
                  {SpringBandEdge::clipped, "clipped"})
+CAPSFLOW_CHOICES(TetherLaw, {TetherLaw::radial, "radial"},
+                 {TetherLaw::displacement, "displacement"})
+CAPSFLOW_CHOICES(TetherAnchor, {TetherAnchor::surface, "surface"}, {TetherAnchor::centre, "centre"})
+CAPSFLOW_CHOICES(TetherRegion, {TetherRegion::band, "band"},
+                 {TetherRegion::below_plane, "below_plane"})
+CAPSFLOW_CHOICES(TetherWeight, {TetherWeight::area, "area"}, {TetherWeight::node, "node"})
 CAPSFLOW_CHOICES(ForcingType, {ForcingType::random, "random"},
                  {ForcingType::sinusoidal, "sinusoidal"}, {ForcingType::constant, "constant"},
                  {ForcingType::none, "none"})

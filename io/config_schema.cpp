@@ -197,6 +197,16 @@ std::vector<ConfigField> make_schema() {
            "\"nodes\": a node inside the band carries its whole nodal area; \"clipped\": the part of its hat function inside the band"),
     real("capsule", "spring_band_taper", [](auto& c) -> auto& { return c.capsule.spring_band_taper; }, {0.0, 2.0},
          "width of a cosine ramp across the band's edge, in a1"),
+    choice("capsule", "spring_law", [](auto& c) -> auto& { return c.capsule.spring_law; },
+           "\"radial\": a spring of rest length l0 along node - anchor; \"displacement\": a zero-length spring from the reference offset, turning with the sphere"),
+    choice("capsule", "spring_anchor", [](auto& c) -> auto& { return c.capsule.spring_anchor; },
+           "anchors on the sphere's surface (radial projection of the reference node) or at its centre"),
+    choice("capsule", "spring_region", [](auto& c) -> auto& { return c.capsule.spring_region; },
+           "attached nodes: the band |xi| <= spring_band a1, or every node below the plane z = spring_cut_height a_z"),
+    real("capsule", "spring_cut_height", [](auto& c) -> auto& { return c.capsule.spring_cut_height; }, {-1.0, 1.0},
+         "height of the cut plane above the sphere's centre, in a_z (the membrane's reference extent along z)"),
+    choice("capsule", "spring_weight", [](auto& c) -> auto& { return c.capsule.spring_weight; },
+           "stiffness per node: ks times its nodal area, or the same ks (attached area) / (attached nodes) on every node"),
     flag("capsule", "sphere", [](auto& c) -> auto& { return c.capsule.sphere; },
          "include the rigid sphere (false: a plain capsule)"),
     real("capsule", "density_ratio", [](auto& c) -> auto& { return c.capsule.density_ratio; }, open_at_lo(1.0, 1e4),
@@ -282,6 +292,39 @@ std::vector<ConfigRule> make_rules() {
          if (c.capsule.spring_band_taper > 0.0 &&
              c.capsule.spring_band_edge == SpringBandEdge::clipped)
            return "> 0 needs capsule.spring_band_edge = \"nodes\"";
+         return "";
+       }},
+      {"capsule.spring_region",
+       "capsule.spring_region = \"below_plane\" needs capsule.spring_band_edge = \"nodes\" and "
+       "capsule.spring_band_taper = 0",
+       [](const SimulationConfig& c) -> std::string {
+         const auto& p = c.capsule;
+         if (p.spring_region == TetherRegion::below_plane &&
+             (p.spring_band_edge == SpringBandEdge::clipped || p.spring_band_taper > 0.0))
+           return "= \"below_plane\" has no band edge to shape: needs capsule.spring_band_edge = "
+                  "\"nodes\" and capsule.spring_band_taper = 0";
+         return "";
+       }},
+      {"capsule.spring_weight",
+       "capsule.spring_weight = \"node\" needs capsule.spring_band_edge = \"nodes\" and "
+       "capsule.spring_band_taper = 0",
+       [](const SimulationConfig& c) -> std::string {
+         const auto& p = c.capsule;
+         if (p.spring_weight == TetherWeight::node &&
+             (p.spring_band_edge == SpringBandEdge::clipped || p.spring_band_taper > 0.0))
+           return "= \"node\" gives every attached node the same share, which undoes a clipped or "
+                  "tapered edge: needs capsule.spring_band_edge = \"nodes\" and "
+                  "capsule.spring_band_taper = 0";
+         return "";
+       }},
+      {"capsule.spring_anchor",
+       "capsule.spring_anchor = \"centre\" needs capsule.spring_law = \"radial\"",
+       [](const SimulationConfig& c) -> std::string {
+         const auto& p = c.capsule;
+         if (p.spring_anchor == TetherAnchor::centre && p.spring_law == TetherLaw::displacement)
+           return "= \"centre\" is the same model as \"surface\" with capsule.spring_law = "
+                  "\"displacement\" (the anchor cancels in the reference offset): needs "
+                  "capsule.spring_law = \"radial\"";
          return "";
        }},
       {"time.dt", "time.t_end / time.dt <= 1e10",

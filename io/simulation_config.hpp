@@ -35,6 +35,11 @@ struct CapsuleConfig {
   double spring_band = 0.5;
   SpringBandEdge spring_band_edge = SpringBandEdge::nodes;  // membrane/band_weights.hpp
   double spring_band_taper = 0.0;
+  TetherLaw spring_law = TetherLaw::radial;  // membrane/tether_springs.hpp
+  TetherAnchor spring_anchor = TetherAnchor::surface;
+  TetherRegion spring_region = TetherRegion::band;  // membrane/tether_layout.hpp
+  double spring_cut_height = 0.0;
+  TetherWeight spring_weight = TetherWeight::area;
   bool sphere = true;
   double density_ratio = 20.0;
   double volume_ratio = 64.0;

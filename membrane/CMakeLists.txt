@@ -2,6 +2,7 @@ add_library(capsflow_membrane
   constitutive_law.cpp
   in_plane_elasticity.cpp
   helfrich_bending.cpp
+  tether_layout.cpp
   tether_springs.cpp
   membrane_mechanics.cpp
   dual_areas.cpp

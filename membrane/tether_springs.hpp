@@ -1,46 +1,47 @@
 #pragma once
-// Linear springs from membrane nodes to anchors on the rigid sphere (docs/model.md §3):
-//   E = sum_{i attached} (ks A_i / 2) (l_i - l0_i)^2,   l_i = |x_i - p_i|,
-//   p_i = c + R(q) b_i   (anchor: body-frame point b_i on the sphere, rotated by the orientation
-//   q),
-// ks the stiffness (force per area per length; 100/Bo in the paper's runs), A_i the node's
-// reference nodal area (one third of the incident reference triangle areas). Then
-//   F_i = -dE/dx_i = -ks A_i (l_i - l0_i) e_i,  e_i = (x_i - p_i) / l_i,
-// and -F_i acts on the sphere at p_i, so the sphere receives
+// Linear springs from membrane nodes to anchors on the rigid sphere (docs/model.md §3). Node i of
+// the attached set (membrane/tether_layout.hpp) is tied to its anchor
+//   p_i = c + R(q) b_i   (b_i a body-frame point of the sphere, rotated by the orientation q),
+// with stiffness k_i = ks W_i (ks force per area per length, 100/Bo in the paper's runs; W_i the
+// node's reference nodal area A_i or its share of it, tether_layout.hpp). The body frame is the
+// reference frame (orientation identity, centre C), and the anchor is the radial projection of
+// the reference node onto the reference sphere, b_i = a_r (X_i - C) / |X_i - C| (anchor surface),
+// or the centre, b_i = 0 (anchor centre).
+//
+// Law radial: E = sum_i (k_i / 2)(l_i - l0_i)^2, l_i = |x_i - p_i|, l0_i = |X_i - C - b_i|, so
+//   F_i = -dE/dx_i = -k_i (l_i - l0_i) e_i,  e_i = (x_i - p_i) / l_i,
+// and -F_i acts on the sphere at p_i:
 //   F_sphere = -dE/dc = -sum F_i,   T_sphere = sum (p_i - c) x (-F_i)   (about the centre c),
-// T_sphere being minus the derivative of E with respect to an infinitesimal rotation of the sphere.
-// Attached nodes: the reference nodes whose coordinate along the major axis, measured from the
-// reference sphere centre, satisfies |xi| <= band * a1 up to round-off (or, with clip_to_band,
-// every node whose hat function reaches into the band, with A_i replaced by that part of it).
-// Anchors: radial projection of each reference node onto the reference sphere,
-// b_i = a_r (X_i - c_ref) / |X_i - c_ref| (body frame = reference frame, orientation identity),
-// so l0_i = |X_i - c_ref| - a_r and the reference is force-free.
+// T_sphere being minus the derivative of E with respect to an infinitesimal rotation of the
+// sphere. It resists stretching at first order; a displacement t_i of node i across e_i changes l_i
+// only by |t_i|^2 / (2 l_i). With the anchor at the centre the springs exert no torque.
+//
+// Law displacement: a zero-length spring from the reference offset X_i - P_i (P_i = C + b_i, the
+// reference anchor), carried with the sphere:
+//   d_i = (x_i - p_i) - R (X_i - P_i) = x_i - c - R r_i,   r_i = X_i - C,
+//   E = sum_i (k_i / 2) |d_i|^2.
+// The anchor cancels (the node is tied to the body point c + R r_i, the reference node carried
+// rigidly with the sphere), so the anchor option changes nothing under this law. Then
+//   F_i = -dE/dx_i = -k_i d_i,   F_sphere = -dE/dc = sum k_i d_i = -sum F_i,
+// and under an infinitesimal rotation R -> (I + [theta]x) R, d_i -> d_i - theta x R r_i, so
+//   dE = -sum k_i d_i . (theta x R r_i) = -theta . sum k_i (R r_i) x d_i,
+//   T_sphere = -dE/dtheta = sum (R r_i) x (-F_i):
+// -F_i acts on the sphere at c + R r_i. The reference (x = X, c = C, R = I) has d_i = 0; a rigid
+// motion Q, s of membrane and sphere together maps d_i to Q d_i and leaves E unchanged; and it
+// resists every displacement, sliding included, at first order (stiffness k_i).
 #include <vector>
 
+#include "membrane/tether_parameters.hpp"
 #include "mesh/axis.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace capsflow {
 
-struct TetherParameters {
-  double stiffness;   // ks: force per area per length
-  double band = 0.5;  // attach nodes with |xi| <= band * a1 along the major axis
-  // false: node i inside the band gets ks A_i (the rule above, docs/model.md §3); true: every node
-  // gets ks W_i, W_i its hat function's integral over the band (membrane/band_weights.hpp), so
-  // nodes just outside carry their share and the band's edge sits where it is at any refinement
-  bool clip_to_band = false;
-  // > 0: the stiffness falls smoothly across the edge instead of stepping, ks A_i s(|xi|) with
-  // s = 1 for |xi| <= (band - taper/2) a1, 0 for |xi| >= (band + taper/2) a1 and a cosine ramp
-  // between: a load the mesh resolves once h << taper a1, where the step is a discontinuity. (It
-  // was the suspect for the migration's slow mesh convergence and is not:
-  // docs/notes/spring-band-edge-rule.md.) Needs taper <= 2 band and clip_to_band false.
-  double taper = 0.0;
-};
-
 class TetherSprings {
  public:
-  // Throws std::invalid_argument for stiffness < 0, band < 0, radius <= 0, major_semi_axis <= 0,
-  // or a reference node inside the sphere or at its centre.
+  // Throws std::invalid_argument for stiffness < 0, radius <= 0, major_semi_axis <= 0, the layout
+  // errors of tether_weights (tether_layout.hpp), or a reference node inside the sphere or at its
+  // centre.
   TetherSprings(const SurfaceMesh& reference, const Vec3& sphere_centre, double sphere_radius,
                 Axis major_axis, double major_semi_axis, TetherParameters params);
 
@@ -52,12 +53,16 @@ class TetherSprings {
                   const Eigen::Quaterniond& orientation, Eigen::Matrix3Xd& node_forces,
                   Vec3& sphere_force, Vec3& sphere_torque) const;
 
+  TetherLaw law() const { return law_; }
   const std::vector<int>& attached_nodes() const { return nodes_; }
-  const Eigen::Matrix3Xd& body_anchors() const { return anchors_; }  // b_i, 3 x attached
-  const Eigen::VectorXd& rest_lengths() const { return rest_length_; }
-  const Eigen::VectorXd& stiffness_times_area() const { return ks_area_; }
+  // The body-frame point each node is tied to: b_i (radial), r_i = X_i - C (displacement); 3 x
+  // attached.
+  const Eigen::Matrix3Xd& body_anchors() const { return anchors_; }
+  const Eigen::VectorXd& rest_lengths() const { return rest_length_; }      // l0_i (radial), 0
+  const Eigen::VectorXd& stiffness_times_area() const { return ks_area_; }  // k_i = ks W_i
 
  private:
+  TetherLaw law_;
   std::vector<int> nodes_;
   Eigen::Matrix3Xd anchors_;
   Eigen::VectorXd rest_length_;

@@ -1,8 +1,11 @@
 #include "run/capsule_from_config.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "io/config_error.hpp"
+#include "membrane/tether_layout.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
 #include "mesh/mesh_io.hpp"
@@ -32,6 +35,30 @@ ForcingParameters make_forcing(const ForcingConfig& f) {
   return NoForcing{};
 }
 
+namespace {
+
+// A spring region that holds no node of this mesh (a narrow band on a coarse mesh, a plane below
+// the membrane) leaves the sphere free: refused here, naming the key, before the model is built.
+void require_attached_nodes(const SimulationConfig& config, const CapsuleSetup& setup,
+                            const TetherParameters& tethers) {
+  try {
+    tether_weights(setup.reference_membrane, Vec3::Zero(), setup.major_axis, setup.major_semi_axis,
+                   tethers);
+  } catch (const std::invalid_argument& e) {
+    const bool band = tethers.region == TetherRegion::band;
+    const std::string mesh =
+        config.mesh.membrane_file.empty()
+            ? "mesh.membrane_level = " + std::to_string(config.mesh.membrane_level)
+            : "mesh.membrane_file = \"" + config.mesh.membrane_file + "\"";
+    throw ConfigError(
+        std::string(band ? "capsule.spring_band = " : "capsule.spring_cut_height = ") +
+        std::to_string(band ? tethers.band : tethers.cut_height) + " with " + mesh + ": " +
+        e.what());
+  }
+}
+
+}  // namespace
+
 CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
   const CapsuleConfig& c = config.capsule;
   CapsuleSetup setup;
@@ -55,9 +82,16 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
     SphereSetup sphere;
     sphere.level = config.mesh.sphere_level;
     sphere.radius = sphere_radius(c);
-    sphere.tethers =
-        TetherParameters{c.spring_ratio / c.bond_number, c.spring_band,
-                         c.spring_band_edge == SpringBandEdge::clipped, c.spring_band_taper};
+    sphere.tethers = TetherParameters{c.spring_ratio / c.bond_number,
+                                      c.spring_band,
+                                      c.spring_band_edge == SpringBandEdge::clipped,
+                                      c.spring_band_taper,
+                                      c.spring_law,
+                                      c.spring_anchor,
+                                      c.spring_region,
+                                      c.spring_cut_height,
+                                      c.spring_weight};
+    require_attached_nodes(config, setup, sphere.tethers);
     sphere.geometry = config.solver.sphere_geometry == SphereGeometry::flat
                           ? SurfaceGeometry::flat
                           : SurfaceGeometry::sphere;

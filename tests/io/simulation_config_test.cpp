@@ -120,7 +120,8 @@ TEST(SimulationConfig, EveryChoiceKeyListsItsChoices) {
     expect_error("[" + std::string(f.section) + "]\n" + std::string(f.key) + " = \"bogus\"\n",
                  {f.name().c_str(), ("must be one of " + f.allowed).c_str(), "\"bogus\""});
   }
-  EXPECT_EQ(choice_keys, 10);  // axis, law, spontaneous_curvature, spring_band_edge, forcing.type,
+  EXPECT_EQ(choice_keys, 14);  // axis, law, spontaneous_curvature, spring_band_edge, spring_law,
+                               // spring_anchor, spring_region, spring_weight, forcing.type,
                                // flow.type, integrator, precision, sphere_geometry, force_density
 }
 
@@ -140,6 +141,8 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   c.capsule.spring_band = 0.4;
   c.capsule.spring_band_edge = SpringBandEdge::nodes;
   c.capsule.spring_band_taper = 0.1;
+  c.capsule.spring_law = TetherLaw::displacement;
+  c.capsule.spring_cut_height = 0.4;
   c.capsule.sphere = false;
   c.capsule.density_ratio = 10.0;
   c.capsule.volume_ratio = 32.0;
@@ -157,21 +160,59 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   c.run = {42, 3, "settled.h5"};
   // One name per member: a member added to a struct without a test (and schema) change fails here.
   [[maybe_unused]] const auto& [m1, m2, m3] = c.mesh;
-  [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14] =
-      c.capsule;
+  [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
+                                c16, c17, c18, c19] = c.capsule;
   [[maybe_unused]] const auto& [f1, f2, f3, f4, f5] = c.forcing;
   [[maybe_unused]] const auto& [l1, l2] = c.flow;
   [[maybe_unused]] const auto& [t1, t2, t3, t4] = c.time;
   [[maybe_unused]] const auto& [o1, o2, o3, o4, o5, o6] = c.output;
   [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7] = c.solver;
   [[maybe_unused]] const auto& [r1, r2, r3] = c.run;
-  EXPECT_EQ(config_schema().size(), 3u + 14 + 5 + 2 + 4 + 6 + 7 + 3);
+  EXPECT_EQ(config_schema().size(), 3u + 19 + 5 + 2 + 4 + 6 + 7 + 3);
 
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back, c);
   EXPECT_EQ(config_differences(back, c), std::vector<ConfigDifference>{});
-  EXPECT_EQ(config_differences(SimulationConfig{}, c).size(), config_schema().size() - 1)
-      << "every key but capsule.spring_band_edge differs from its default";
+  // spring_anchor, spring_region and spring_weight are refused away from their defaults with this
+  // taper and law (SpringOptionsRoundTripAndRefuseMeaninglessCombinations has them)
+  EXPECT_EQ(config_differences(SimulationConfig{}, c).size(), config_schema().size() - 4)
+      << "every key but capsule.spring_band_edge, spring_anchor, spring_region and spring_weight "
+         "differs from its default";
+}
+
+// The spring options (membrane/tether_parameters.hpp) read back, and the combinations without a
+// meaning are refused naming both keys: a shaped band edge below a plane or with equal node
+// weights, and the centre anchor under the displacement law (where it equals the surface anchor).
+TEST(SimulationConfig, SpringOptionsRoundTripAndRefuseMeaninglessCombinations) {
+  const SimulationConfig c = parse_simulation_config(
+      "[capsule]\nspring_law = \"radial\"\nspring_anchor = \"centre\"\n"
+      "spring_region = \"below_plane\"\nspring_cut_height = -0.25\nspring_weight = \"node\"\n");
+  EXPECT_EQ(c.capsule.spring_anchor, TetherAnchor::centre);
+  EXPECT_EQ(c.capsule.spring_region, TetherRegion::below_plane);
+  EXPECT_EQ(c.capsule.spring_cut_height, -0.25);
+  EXPECT_EQ(c.capsule.spring_weight, TetherWeight::node);
+  EXPECT_EQ(parse_simulation_config(to_toml(c)), c);
+  EXPECT_EQ(
+      parse_simulation_config("[capsule]\nspring_law = \"displacement\"\n").capsule.spring_law,
+      TetherLaw::displacement);
+  const SimulationConfig defaults;
+  EXPECT_EQ(defaults.capsule.spring_law, TetherLaw::radial);
+  EXPECT_EQ(defaults.capsule.spring_anchor, TetherAnchor::surface);
+  EXPECT_EQ(defaults.capsule.spring_region, TetherRegion::band);
+  EXPECT_EQ(defaults.capsule.spring_weight, TetherWeight::area);
+  expect_error("[capsule]\nspring_cut_height = 1.5\n", {"capsule.spring_cut_height", "[-1, 1]"});
+  expect_error("[capsule]\nspring_region = \"below_plane\"\nspring_band_edge = \"clipped\"\n",
+               {"capsule.spring_region", "capsule.spring_band_edge"});
+  expect_error("[capsule]\nspring_region = \"below_plane\"\nspring_band_taper = 0.2\n",
+               {"capsule.spring_region", "capsule.spring_band_taper"});
+  expect_error("[capsule]\nspring_weight = \"node\"\nspring_band_edge = \"clipped\"\n",
+               {"capsule.spring_weight", "capsule.spring_band_edge"});
+  expect_error("[capsule]\nspring_weight = \"node\"\nspring_band_taper = 0.2\n",
+               {"capsule.spring_weight", "capsule.spring_band_taper"});
+  expect_error("[capsule]\nspring_anchor = \"centre\"\nspring_law = \"displacement\"\n",
+               {"capsule.spring_anchor", "capsule.spring_law"});
+  expect_error("[capsule]\nspring_region = \"plane\"\n",
+               {"capsule.spring_region", "\"band\", \"below_plane\""});
 }
 
 TEST(SimulationConfig, DifferencesListTheKeysWithBothValues) {
@@ -198,9 +239,10 @@ TEST(SimulationConfig, DefaultTomlTextIsStable) {
   EXPECT_EQ(text.substr(0, text.find("[flow]")),
             "[capsule]\naspect_ratio = 3.0\naxis = 'z'\nbending_ratio = 0.10000000000000001\n"
             "bond_number = 1.0\ndensity_ratio = 20.0\nlaw = 'skalak'\nskalak_c = 1.0\n"
-            "sphere = true\nspontaneous_curvature = 'reference'\nspring_band = 0.5\n"
-            "spring_band_edge = 'nodes'\nspring_band_taper = 0.0\nspring_ratio = 100.0\n"
-            "volume_ratio = 64.0\n\n");
+            "sphere = true\nspontaneous_curvature = 'reference'\nspring_anchor = 'surface'\n"
+            "spring_band = 0.5\nspring_band_edge = 'nodes'\nspring_band_taper = 0.0\n"
+            "spring_cut_height = 0.0\nspring_law = 'radial'\nspring_ratio = 100.0\n"
+            "spring_region = 'band'\nspring_weight = 'area'\nvolume_ratio = 64.0\n\n");
 }
 
 TEST(SimulationConfig, ReferenceListsEveryKey) {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
 #include "membrane/band_weights.hpp"
 #include "mesh/geometry.hpp"
@@ -141,34 +142,154 @@ TEST(TetherSprings, TaperedBandRampsTheStiffnessAcrossTheEdge) {
 
 // Node forces against -dE/dx, sphere force against -dE/dc and sphere torque against minus the
 // derivative with respect to a small rotation exp(theta x) of the sphere (all central differences,
-// fourth order, h = 1e-4): relative 1e-6.
-TEST(TetherSprings, ForcesAndSphereLoadAreMinusTheEnergyGradient) {
-  const TetheredCapsule s;
+// fourth order, h = 1e-4): relative 1e-6 (the torque relative to |F_sphere| a_r where the centre
+// anchor makes it vanish).
+void expect_minus_energy_gradient(const TetherSprings& springs, const TetheredCapsule& s,
+                                  const std::string& label) {
   const Eigen::Matrix3Xd x = testing::perturbed(s.ref.nodes, 0.03);
   const Vec3 c = s.centre + Vec3(0.02, 0.01, -0.03);
   const Eigen::Quaterniond q = some_rotation(0.1);
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
   Vec3 sphere_force, sphere_torque;
-  s.springs.add_forces(x, c, q, f, sphere_force, sphere_torque);
+  springs.add_forces(x, c, q, f, sphere_force, sphere_torque);
   const Eigen::Matrix3Xd numeric = testing::numerical_forces(
-      [&](const Eigen::Matrix3Xd& y) { return s.springs.energy(y, c, q); }, x);
+      [&](const Eigen::Matrix3Xd& y) { return springs.energy(y, c, q); }, x);
   const double err = testing::relative_max_error(f, numeric);
-  std::cout << "[table] fd_springs " << err << "\n";
-  EXPECT_LT(err, 1e-6);
+  std::cout << "[table] fd_springs " << label << " " << err << "\n";
+  EXPECT_LT(err, 1e-6) << label;
   const double h = 1e-4;
   Vec3 numeric_force, numeric_torque;
   for (int d = 0; d < 3; ++d) {
-    auto at_shift = [&](double e) { return s.springs.energy(x, c + e * Vec3::Unit(d), q); };
+    auto at_shift = [&](double e) { return springs.energy(x, c + e * Vec3::Unit(d), q); };
     auto at_turn = [&](double e) {
-      return s.springs.energy(x, c, Eigen::Quaterniond(Eigen::AngleAxisd(e, Vec3::Unit(d))) * q);
+      return springs.energy(x, c, Eigen::Quaterniond(Eigen::AngleAxisd(e, Vec3::Unit(d))) * q);
     };
     numeric_force[d] =
         -(at_shift(-2 * h) - 8 * at_shift(-h) + 8 * at_shift(h) - at_shift(2 * h)) / (12 * h);
     numeric_torque[d] =
         -(at_turn(-2 * h) - 8 * at_turn(-h) + 8 * at_turn(h) - at_turn(2 * h)) / (12 * h);
   }
-  EXPECT_LT((sphere_force - numeric_force).norm(), 1e-6 * sphere_force.norm());
-  EXPECT_LT((sphere_torque - numeric_torque).norm(), 1e-6 * sphere_torque.norm());
+  EXPECT_LT((sphere_force - numeric_force).norm(), 1e-6 * sphere_force.norm()) << label;
+  EXPECT_LT((sphere_torque - numeric_torque).norm(),
+            1e-6 * std::max(sphere_torque.norm(), s.radius * sphere_force.norm()))
+      << label;
+}
+
+TEST(TetherSprings, ForcesAndSphereLoadAreMinusTheEnergyGradient) {
+  const TetheredCapsule s;
+  expect_minus_energy_gradient(s.springs, s, "radial/surface/area");
+}
+
+// Every spring law, anchor and weight (membrane/tether_parameters.hpp), on the band and below a
+// plane: the same finite-difference check, a force-free reference and an energy that a rigid motion
+// of membrane and sphere together leaves unchanged (relative 1e-12).
+TEST(TetherSprings, EveryLawAnchorAndWeightIsConsistent) {
+  const TetheredCapsule s;
+  const Eigen::Quaterniond q = some_rotation(0.9);
+  const Mat3 r = q.toRotationMatrix();
+  const Vec3 shift(2.0, -1.0, 4.0);
+  for (TetherLaw law : {TetherLaw::radial, TetherLaw::displacement})
+    for (TetherAnchor anchor : {TetherAnchor::surface, TetherAnchor::centre})
+      for (TetherWeight weight : {TetherWeight::area, TetherWeight::node})
+        for (TetherRegion region : {TetherRegion::band, TetherRegion::below_plane}) {
+          TetherParameters p{100.0, 0.5};
+          p.law = law, p.anchor = anchor, p.weight = weight, p.region = region;
+          p.cut_height = -0.3;
+          const TetherSprings springs{s.ref, s.centre, s.radius, Axis::z, s.axes.major, p};
+          const std::string label =
+              std::string(law == TetherLaw::radial ? "radial/" : "displacement/") +
+              (anchor == TetherAnchor::surface ? "surface/" : "centre/") +
+              (weight == TetherWeight::area ? "area/" : "node/") +
+              (region == TetherRegion::band ? "band" : "below_plane");
+          expect_minus_energy_gradient(springs, s, label);
+          const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+          Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, s.ref.node_count());
+          Vec3 sf, st;
+          springs.add_forces(s.ref.nodes, s.centre, identity, f, sf, st);
+          EXPECT_NEAR(springs.energy(s.ref.nodes, s.centre, identity), 0.0, 1e-26) << label;
+          EXPECT_LT(f.cwiseAbs().maxCoeff() + sf.norm() + st.norm(), 1e-12) << label;
+          const Eigen::Matrix3Xd x = testing::perturbed(s.ref.nodes, 0.03);
+          const Vec3 c = s.centre + Vec3(0.02, 0.01, -0.03);
+          const Eigen::Quaterniond q0 = some_rotation(0.1);
+          const double e0 = springs.energy(x, c, q0);
+          const double e1 = springs.energy((r * x).colwise() + shift, r * c + shift, q * q0);
+          EXPECT_GT(e0, 0.0) << label;
+          EXPECT_NEAR(e1, e0, 1e-12 * e0) << label;
+        }
+}
+
+// The displacement law ties node i to c + R (X_i - C) whatever the anchor: "centre" and
+// "surface" give the same energy and forces to round-off (relative 1e-13).
+TEST(TetherSprings, TheAnchorCancelsInTheDisplacementLaw) {
+  const TetheredCapsule s;
+  TetherParameters p{100.0, 0.5};
+  p.law = TetherLaw::displacement;
+  const TetherSprings surface{s.ref, s.centre, s.radius, Axis::z, s.axes.major, p};
+  p.anchor = TetherAnchor::centre;
+  const TetherSprings centre{s.ref, s.centre, s.radius, Axis::z, s.axes.major, p};
+  const Eigen::Matrix3Xd x = testing::perturbed(s.ref.nodes, 0.03);
+  const Vec3 c = s.centre + Vec3(0.02, 0.01, -0.03);
+  const Eigen::Quaterniond q = some_rotation(0.4);
+  const double e = surface.energy(x, c, q);
+  EXPECT_NEAR(centre.energy(x, c, q), e, 1e-13 * e);
+  Eigen::Matrix3Xd f0 = Eigen::Matrix3Xd::Zero(3, x.cols()), f1 = f0;
+  Vec3 sf0, st0, sf1, st1;
+  surface.add_forces(x, c, q, f0, sf0, st0);
+  centre.add_forces(x, c, q, f1, sf1, st1);
+  EXPECT_LT((f1 - f0).cwiseAbs().maxCoeff(), 1e-13 * f0.cwiseAbs().maxCoeff());
+  EXPECT_LT((sf1 - sf0).norm() + (st1 - st0).norm(), 1e-13 * (sf0.norm() + st0.norm()));
+}
+
+// The point of the displacement law: a sphere slid by eps along the long axis past a ring of
+// springs (spring_band = 0: the nodes at xi = 0, whose springs are normal to the axis) meets a
+// restoring force linear in eps, ratio 2 between eps and eps / 2 (within 1e-9), where the radial
+// springs stretch by eps^2 / (2 l0): node forces of second order (ratio 4) and, the ring being
+// symmetric, an axial resultant on the sphere of third order (ratio 8; both within 1 %). On the
+// default band (|xi| <= 0.5 a1) the radial springs lean along the axis and resist sliding at first
+// order too, with the stiffness ks sum A_i (e . e_i)^2 printed as a fraction of ks sum A_i.
+TEST(TetherSprings, OnlyTheDisplacementLawResistsSlidingPastARingAtFirstOrder) {
+  const SurfaceMesh ref = prolate_spheroid(3, 3.0, Axis::x);
+  const double a1 = spheroid_axes(3.0).major, radius = 0.25;
+  struct Response {
+    double axial, node;
+  };
+  const auto slide = [&](const TetherSprings& springs, double eps) {
+    Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, ref.node_count());
+    Vec3 sf, st;
+    springs.add_forces(ref.nodes, eps * Vec3::UnitX(), Eigen::Quaterniond::Identity(), f, sf, st);
+    return Response{-sf.x(), f.colwise().norm().maxCoeff()};
+  };
+  const double eps = 1e-3;
+  for (TetherAnchor anchor : {TetherAnchor::surface, TetherAnchor::centre}) {
+    for (TetherLaw law : {TetherLaw::radial, TetherLaw::displacement}) {
+      if (law == TetherLaw::displacement && anchor == TetherAnchor::centre) continue;
+      TetherParameters p{100.0, 0.0};
+      p.law = law, p.anchor = anchor;
+      const TetherSprings ring{ref, Vec3::Zero(), radius, Axis::x, a1, p};
+      const Response full = slide(ring, eps), half = slide(ring, 0.5 * eps);
+      const double axial_ratio = full.axial / half.axial, node_ratio = full.node / half.node;
+      std::cout << "[table] slide_ring " << (law == TetherLaw::radial ? "radial" : "displacement")
+                << "/" << (anchor == TetherAnchor::surface ? "surface" : "centre")
+                << " axial_ratio " << axial_ratio << " node_ratio " << node_ratio << "\n";
+      EXPECT_GT(full.axial, 0.0);
+      if (law == TetherLaw::displacement) {
+        EXPECT_NEAR(axial_ratio, 2.0, 2e-9);
+        EXPECT_NEAR(node_ratio, 2.0, 2e-9);
+        EXPECT_NEAR(full.axial, eps * ring.stiffness_times_area().sum(), 1e-12 * full.axial);
+      } else {
+        EXPECT_NEAR(axial_ratio, 8.0, 0.08);
+        EXPECT_NEAR(node_ratio, 4.0, 0.04);
+      }
+    }
+  }
+  const TetherSprings band{ref, Vec3::Zero(), radius, Axis::x, a1, {100.0, 0.5}};
+  const Response full = slide(band, eps), half = slide(band, 0.5 * eps);
+  const double fraction = full.axial / (eps * band.stiffness_times_area().sum());
+  std::cout << "[table] slide_band radial axial_ratio " << full.axial / half.axial
+            << " stiffness_fraction " << fraction << "\n";
+  EXPECT_NEAR(full.axial / half.axial, 2.0, 0.01);
+  EXPECT_GT(fraction, 0.05);
+  EXPECT_LT(fraction, 1.0);
 }
 
 // Action and reaction: node forces plus the sphere force vanish, and so do their torques about
