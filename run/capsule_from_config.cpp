@@ -50,10 +50,8 @@ void require_attached_nodes(const SimulationConfig& config, const CapsuleSetup& 
         config.mesh.membrane_file.empty()
             ? "mesh.membrane_level = " + std::to_string(config.mesh.membrane_level)
             : "mesh.membrane_file = \"" + config.mesh.membrane_file + "\"";
-    throw ConfigError(
-        std::string(band ? "capsule.spring_band = " : "capsule.spring_cut_height = ") +
-        std::to_string(band ? tethers.band : tethers.cut_height) + " with " + mesh + ": " +
-        e.what());
+    throw ConfigError(std::string(band ? "capsule.spring_band" : "capsule.spring_cut_height") +
+                      " with " + mesh + ": " + e.what());
   }
 }
 

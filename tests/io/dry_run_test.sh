@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `run --dry-run` and `sweep --dry-run` check what the run checks before it starts: an open
-# one-triangle membrane_file and a missing run.initial_state are refused with the run's message,
-# a non-zero exit and nothing written.
+# one-triangle membrane_file, a spring band that holds no node and a missing run.initial_state are
+# refused with the run's message, a non-zero exit and nothing written.
 set -euo pipefail
 capsflow="$1"
 work=$(mktemp -d)
@@ -35,6 +35,14 @@ grep -q "open.off" sweep.err || { echo "FAIL: sweep --dry-run:"; cat sweep.err; 
 refused state "$capsflow" run --set run.initial_state=missing.h5 --out state --dry-run
 grep -q "run.initial_state" state.err || { echo "FAIL: missing initial state:"; cat state.err; exit 1; }
 [ ! -e state ] || { echo "FAIL: --dry-run wrote state/"; exit 1; }
+
+# a spring band between the nodes of a tetrahedron (x = +-1 only) would leave the sphere free
+printf 'OFF\n4 4 0\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n' > tet.off
+printf '[mesh]\nmembrane_file = "tet.off"\n[capsule]\naxis = "x"\nspring_band = 0.01\n' > band.toml
+refused band "$capsflow" run band.toml --out band --dry-run
+grep -q "capsule.spring_band with mesh.membrane_file = \"tet.off\": .* holds no membrane node" band.err ||
+  { echo "FAIL: an empty spring band:"; cat band.err; exit 1; }
+[ ! -e band ] || { echo "FAIL: --dry-run wrote band/"; exit 1; }
 
 "$capsflow" run --out ok --dry-run > ok.toml || { echo "FAIL: the built-in default is refused"; exit 1; }
 grep -q "^membrane_level = " ok.toml || { echo "FAIL: no resolved configuration printed"; exit 1; }
