@@ -277,6 +277,21 @@ std::vector<ConfigField> make_schema() {
   // clang-format on
 }
 
+// The rule that a spring option, where `applies`, takes the band's plain edge (the node rule, no
+// taper): the clipped edge and the taper shape a band edge the option does not have or undoes.
+ConfigRule needs_plain_band_edge(std::string_view key, std::string_view statement,
+                                 bool (*applies)(const CapsuleConfig&), std::string_view why) {
+  return {
+      key, statement, [applies, why](const SimulationConfig& c) -> std::string {
+        const auto& p = c.capsule;
+        if (applies(p) &&
+            (p.spring_band_edge == SpringBandEdge::clipped || p.spring_band_taper > 0.0))
+          return std::string(why) +
+                 ": needs capsule.spring_band_edge = \"nodes\" and capsule.spring_band_taper = 0";
+        return "";
+      }};
+}
+
 std::vector<ConfigRule> make_rules() {
   return {
       {"capsule.spring_band_taper", "capsule.spring_band_taper <= 2 capsule.spring_band",
@@ -294,29 +309,19 @@ std::vector<ConfigRule> make_rules() {
            return "> 0 needs capsule.spring_band_edge = \"nodes\"";
          return "";
        }},
-      {"capsule.spring_region",
-       "capsule.spring_region = \"below_plane\" needs capsule.spring_band_edge = \"nodes\" and "
-       "capsule.spring_band_taper = 0",
-       [](const SimulationConfig& c) -> std::string {
-         const auto& p = c.capsule;
-         if (p.spring_region == TetherRegion::below_plane &&
-             (p.spring_band_edge == SpringBandEdge::clipped || p.spring_band_taper > 0.0))
-           return "= \"below_plane\" has no band edge to shape: needs capsule.spring_band_edge = "
-                  "\"nodes\" and capsule.spring_band_taper = 0";
-         return "";
-       }},
-      {"capsule.spring_weight",
-       "capsule.spring_weight = \"node\" needs capsule.spring_band_edge = \"nodes\" and "
-       "capsule.spring_band_taper = 0",
-       [](const SimulationConfig& c) -> std::string {
-         const auto& p = c.capsule;
-         if (p.spring_weight == TetherWeight::node &&
-             (p.spring_band_edge == SpringBandEdge::clipped || p.spring_band_taper > 0.0))
-           return "= \"node\" gives every attached node the same share, which undoes a clipped or "
-                  "tapered edge: needs capsule.spring_band_edge = \"nodes\" and "
-                  "capsule.spring_band_taper = 0";
-         return "";
-       }},
+      needs_plain_band_edge(
+          "capsule.spring_region",
+          "capsule.spring_region = \"below_plane\" needs capsule.spring_band_edge = \"nodes\" and "
+          "capsule.spring_band_taper = 0",
+          [](const CapsuleConfig& p) { return p.spring_region == TetherRegion::below_plane; },
+          "= \"below_plane\" has no band edge to shape"),
+      needs_plain_band_edge(
+          "capsule.spring_weight",
+          "capsule.spring_weight = \"node\" needs capsule.spring_band_edge = \"nodes\" and "
+          "capsule.spring_band_taper = 0",
+          [](const CapsuleConfig& p) { return p.spring_weight == TetherWeight::node; },
+          "= \"node\" gives every attached node the same share, which undoes a clipped or tapered "
+          "edge"),
       {"capsule.spring_anchor",
        "capsule.spring_anchor = \"centre\" needs capsule.spring_law = \"radial\"",
        [](const SimulationConfig& c) -> std::string {
