@@ -115,22 +115,30 @@ class Atlas:
         return self.out / f"{name}_L{level}"
 
     def rest_state(self, name, level, overrides, aspect):
-        """The held rest state's file, or raises RuntimeError with rest_state.py's message (e.g.
-        a choice without a rest state at this level); the message is kept beside it."""
+        """The rest state's file: the held (twisted) one, or where L-BFGS finds none (a narrow
+        radial ring barely holds the twist) the symmetric (untwisted) one, the mode written
+        beside it; raises RuntimeError with rest_state.py's messages where neither exists."""
         path = self.folder(name, level) / f"rest_a{aspect:g}.h5"
         failure = path.with_suffix(".failed")
         if failure.is_file():
             raise RuntimeError(failure.read_text())
-        if not path.is_file():
+        messages = []
+        for mode in ("held", "symmetric"):
+            if path.is_file():
+                break
             path.parent.mkdir(parents=True, exist_ok=True)
             cmd = [sys.executable, str(ROOT / "scripts" / "rest_state.py"),
-                   str(EXAMPLES / "fig2a_az0.toml"), "--out", str(path), "--mode", "held"]
+                   str(EXAMPLES / "fig2a_az0.toml"), "--out", str(path), "--mode", mode]
             cmd += sets(common_settings(level, aspect) + overrides)
             env = dict(os.environ, PYTHONPATH=self.python_path, OMP_NUM_THREADS="1")
             done = subprocess.run(cmd, env=env, capture_output=True, text=True)
-            if done.returncode != 0:
-                failure.write_text(f"a1/a2 = {aspect:g}: {done.stderr.strip()[-400:]}")
-                raise RuntimeError(failure.read_text())
+            if done.returncode == 0:
+                path.with_suffix(".mode").write_text(mode)
+            else:
+                messages.append(f"{mode}: {done.stderr.strip()[-300:]}")
+        if not path.is_file():
+            failure.write_text(f"a1/a2 = {aspect:g}: " + "; ".join(messages))
+            raise RuntimeError(failure.read_text())
         return path
 
     def runs(self, name, level, overrides):
@@ -239,6 +247,8 @@ def score(atlas, choices, failures):
         entry["aspect_growth"], entry["aspect_growth_se"] = paired_ratio(uz4, uz3)
         entry["u_axis"], entry["u_axis_se"] = mean_se(v[0] for v in u.get(3, {}).values())
         entry["realizations"] = len(uz3)
+        entry["start"] = {f"a{a}": (base / f"rest_a{a}.mode").read_text()
+                          for a in (3, 4) if (base / f"rest_a{a}.mode").is_file()}
         sinusoidal = base / "sinusoidal"
         entry["stroke_order_matches"] = None
         if completed(sinusoidal):

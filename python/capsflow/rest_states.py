@@ -178,6 +178,12 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
         return state_of(z, scale, centre, w)
 
     def energy_and_gradient(v):
+        if _capsflow.SurfaceMesh(np.ascontiguousarray(v[:3 * n].reshape(3, n)), triangles,
+                                 False).volume() <= 0.0:
+            # A trial step of the line search turned the surface inside out (a long first step
+            # on a soft mode, e.g. a narrow spring ring): no state has that shape, so report an
+            # energy above every state's and let the line search shorten the step.
+            return np.inf, np.zeros_like(v)
         z, surface, scale, centre, w = unpack(v)
         energy, g = model.potential_energy(state_of(z, scale, centre, w), b)
         dx = g["nodes"]

@@ -127,3 +127,17 @@ def test_script_writes_the_state_and_reports_it(tmp_path):
     bad = subprocess.run([sys.executable, str(REPO / "scripts" / "rest_state.py"), str(toml), "--out", str(out),
                           "--set", "mesh.membrane_level=12"], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "mesh.membrane_level" in bad.stderr
+
+
+def test_a_line_search_step_through_an_inverted_surface_is_shortened_not_fatal():
+    # A narrow radial ring barely holds the membrane's twist: L-BFGS's trial steps turn the
+    # surface inside out. Those steps must be refused as infinitely costly (the search goes on
+    # or stops with a RuntimeError naming the residual), never leak a complex volume scale.
+    c = capsflow.Config("", ["capsule.axis=x", "mesh.membrane_level=2", "mesh.sphere_level=1",
+                             "capsule.spring_band=0.15", "forcing.type=none"])
+    try:
+        state = capsflow.rest_state(c, mode="held")
+    except RuntimeError as e:
+        assert "residual" in str(e)
+    else:
+        assert state["residual"] < 1e-4

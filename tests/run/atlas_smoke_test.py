@@ -30,6 +30,7 @@ with tempfile.TemporaryDirectory() as work:
     details = json.loads(table.with_suffix(".json").read_text())
     entry = details["choices"][0]
     assert entry["realizations"] == 2 and entry["failure"] is None and entry["diverged"] == [], entry
+    assert entry["start"] == {"a3": "held", "a4": "held"}, entry
     assert set(entry["stroke"]) == {"dz_out", "dz_back", "rigid_dz_out", "rigid_dz_back"}, entry
     again = subprocess.run(cmd, capture_output=True, text=True)
     assert again.returncode == 0 and "0 runs to do" in again.stdout, again.stdout + again.stderr
