@@ -12,12 +12,14 @@ Each choice (a set of configuration keys, CHOICES below) is scored at one membra
         downward on the out-stroke, small and upward on the way back (both must hold);
   (iii) the growth of u_z from a1/a2 = 3 to 4 (the same noise, each from its own rest state);
   (iv)  beside them, u_axis: the drift along the long axis (x) of the forced runs.
-Rest states are the held ones of capsflow.rest_state (the twisted state unforced runs settle into).
+(ii) and (iii) are run at membrane level 2 only; at finer levels a choice gets (i) and (iv).
+Rest states are the held ones of capsflow.rest_state (the twisted state unforced runs settle
+into), or the symmetric one where no held one is found (recorded as "start" in the JSON).
 
 Every run is a `capsflow run` folder under OUT/<choice>_L<level>/; rerunning skips finished runs
 and resumes interrupted ones, so the atlas can be built over several sessions. The table is
 written to --table (CSV, the columns of docs/reproduction/atlas.csv) and beside it as JSON with
-every intermediate number.
+every intermediate number, for every choice that has a folder under OUT (not only those run now).
 
 Usage:
   PYTHONPATH=build/python:python /usr/bin/python3 scripts/reproduce_atlas.py BUILD OUT \\
@@ -64,6 +66,7 @@ CHOICES = [
     ("skalak_c_0.1_band_0.25", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25"]),
 ]
 SPHERE_LEVEL = {1: 1, 2: 1, 3: 2, 4: 2}
+SCORED_LEVEL = 2  # stroke order and aspect growth at this level and below; finer: u_z only
 COLUMNS = ["choice", "level", "u_z", "se", "ratio_to_baseline", "stroke_order_matches",
            "aspect_growth", "u_axis"]
 
@@ -142,10 +145,11 @@ class Atlas:
         return path
 
     def runs(self, name, level, overrides):
-        """The runs of one choice: (folder, command) pairs, unfinished ones only."""
+        """The runs of one choice: (folder, command) pairs, unfinished ones only. Above
+        SCORED_LEVEL only the migration (i) is run."""
         base = self.folder(name, level)
         todo = []
-        for aspect in (3, 4):
+        for aspect in (3, 4) if level <= SCORED_LEVEL else (3,):
             start = self.rest_state(name, level, overrides, aspect)
             keys = common_settings(level, aspect) + overrides + [
                 f"run.initial_state={start.resolve()}", f"time.t_end={self.t_end:g}",
@@ -155,12 +159,13 @@ class Atlas:
             for k in range(self.realizations):
                 todo.append((base / f"az0_a{aspect}" / f"realization_{k:04d}", "fig2a_az0.toml",
                              keys + [f"run.realization={k}"]))
-        start = self.rest_state(name, level, overrides, 3)
-        todo.append((base / "sinusoidal", "fig2bc_sinusoidal.toml",
-                     common_settings(level, 3) + overrides + [
-                         f"run.initial_state={start.resolve()}",
-                         f"time.t_end={self.sinusoidal_t_end:g}",
-                         f"output.fit_window=[1,{self.sinusoidal_t_end:g}]"]))
+        if level <= SCORED_LEVEL:
+            start = self.rest_state(name, level, overrides, 3)
+            todo.append((base / "sinusoidal", "fig2bc_sinusoidal.toml",
+                         common_settings(level, 3) + overrides + [
+                             f"run.initial_state={start.resolve()}",
+                             f"time.t_end={self.sinusoidal_t_end:g}",
+                             f"output.fit_window=[1,{self.sinusoidal_t_end:g}]"]))
         return [(d, [self.capsflow, "run", str(EXAMPLES / example), "--out", str(d), "--quiet"]
                  + sets(keys)) for d, example, keys in todo
                 if status(d) not in ("completed", "diverged")]  # a diverged run would again
@@ -324,7 +329,12 @@ def main():
                 if error:
                     errors[run_dir] = error
                     print(f"{run_dir}: {error}", file=sys.stderr, flush=True)
-    rows, details = score(atlas, chosen, failures)
+    known = {(n, level) for n, level, _ in chosen}
+    scored = chosen + [c for c in CHOICES if (c[0], c[1]) not in known
+                       and atlas.folder(c[0], c[1]).is_dir()]
+    order = [name for name, _, _ in CHOICES]
+    scored.sort(key=lambda c: (c[1], c[0] != "baseline", order.index(c[0]) if c[0] in order else 0))
+    rows, details = score(atlas, scored, failures)
     write_table(rows, details, args.table, atlas.window)
     for r in rows:
         print(", ".join(f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}"
