@@ -25,6 +25,9 @@ if(CAPSFLOW_ENABLE_MPI)
   add_test(NAME run.MpiRanksAreBitwiseEqualToOneProcess
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_ensemble_test.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:capsflow>)
   set_tests_properties(run.MpiRanksAreBitwiseEqualToOneProcess PROPERTIES LABELS integration TIMEOUT 300)
+  add_test(NAME run.MpiLadderIsTheSingleProcessLadder
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_converge_test.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:capsflow>)
+  set_tests_properties(run.MpiLadderIsTheSingleProcessLadder PROPERTIES LABELS integration TIMEOUT 300)
 endif()
 add_test(NAME run.MirroredForcingGivesMirroredTrajectory
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mirror_trajectory_test.sh $<TARGET_FILE:capsflow>)
