@@ -32,6 +32,8 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(fmt REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# LBFGSpp (header-only, Debian liblbfgspp-dev): the rest state's minimiser (model/rest_state.hpp).
+find_path(LBFGSPP_INCLUDE_DIR LBFGS.h PATH_SUFFIXES include REQUIRED)
 
 # Common compile settings for every capsflow target.
 add_library(capsflow_options INTERFACE)

@@ -12,6 +12,7 @@
 #include "forcing/correlated_noise.hpp"
 #include "io/simulation_config.hpp"
 #include "model/capsule_model.hpp"
+#include "model/rest_state.hpp"
 #include "python/bindings.hpp"
 #include "python/model_objects.hpp"
 #include "python/numpy_arrays.hpp"
@@ -268,7 +269,33 @@ Built from a Config (capsflow.CapsuleModel(config)); evaluate releases the GIL.)
 U = membrane (in-plane + bending) + springs - V0 b.x_r + b.int_V x dV, whose minima over states of
 volume V0 are the capsule's rest states (model/capsule_model.hpp). gradient: dict with "nodes"
 (3, N) = dU/dx, "sphere_centre" (3,) = dU/dx_r and "sphere_rotation" (3,) = dU/dphi for a rotation
-phi of the sphere about its centre, q -> exp(phi) q (minus the springs' torque).)doc");
+phi of the sphere about its centre, q -> exp(phi) q (minus the springs' torque).)doc")
+      .def(
+          "held_rest_state",
+          [](Model& w, const py::object& b, double tolerance, double twist_degrees) {
+            const Eigen::Vector3d acc = to_vec3(b, "b");
+            RestState s;
+            {
+              py::gil_scoped_release release;
+              std::lock_guard lock(w.mutex);
+              s = held_rest_state(w.model, acc,
+                                  {.twist_degrees = twist_degrees, .tolerance = tolerance});
+            }
+            py::dict out;
+            out["y"] = to_numpy(std::move(s.y));
+            out["energy"] = s.energy;
+            out["residual"] = s.residual;
+            out["offset"] = to_numpy(s.offset);
+            out["sphere_torque"] = to_numpy(s.sphere_torque);
+            out["evaluations"] = s.evaluations;
+            return out;
+          },
+          py::arg("b") = py::make_tuple(0.0, 0.0, -1.0), py::arg("tolerance") = 1e-5,
+          py::arg("twist_degrees") = 2.0,
+          R"doc(The held rest state under b (model/rest_state.hpp, LBFGSpp): what capsflow.rest_state(config,
+mode="held") finds with scipy, as the settled start (run.start = "settled") computes it. A dict
+with y, energy, residual, offset (x_r - r_c), sphere_torque and evaluations. ValueError for a
+capsule without a sphere or b = 0, RuntimeError when the residual ends above 10 x tolerance.)doc");
 
   py::class_<Integrator>(m, "RungeKutta", R"doc(
 Explicit Runge-Kutta for dy/dt = f(y, t) with fixed dt (time/runge_kutta.hpp): "rk2" = Heun

@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git clang-format
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
-  libhdf5-dev libhwy-dev
+  libhdf5-dev libhwy-dev liblbfgspp-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-scipy python3-h5py
   python3-meshio
 )

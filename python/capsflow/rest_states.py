@@ -26,7 +26,8 @@ Three kinds (mode):
                prefer (the reference is axisymmetric): that part of the energy drop and the torque
                that drives it shrink under refinement (docs/notes/rest-states-and-twist.md).
 Twisted states are found from a seed: twist_degrees turns the membrane about the capsule's axis at
-the start (default 2 for "held" and "free")."""
+the start (default 2 for "held" and "free"). The "held" mode is also in C++ (model/rest_state.hpp,
+CapsuleModel.held_rest_state): the settled start of a run (run.start = "settled") uses that one."""
 
 import math
 

@@ -127,3 +127,17 @@ def test_script_writes_the_state_and_reports_it(tmp_path):
     bad = subprocess.run([sys.executable, str(REPO / "scripts" / "rest_state.py"), str(toml), "--out", str(out),
                           "--set", "mesh.membrane_level=12"], capture_output=True, text=True, timeout=120)
     assert bad.returncode == 2 and "mesh.membrane_level" in bad.stderr
+
+
+def test_cpp_held_rest_state_agrees_with_scipy():
+    # model/rest_state.hpp (LBFGSpp), the settled start's solver, against mode "held" here.
+    c = config(2)
+    model = capsflow.CapsuleModel(c)
+    ours = model.held_rest_state(tolerance=1e-7)
+    theirs = capsflow.rest_state(c, mode="held", tolerance=1e-7)
+    assert ours["residual"] < 1e-6
+    assert abs(ours["energy"] - theirs["energy"]) < 1e-10
+    np.testing.assert_allclose(ours["offset"], theirs["offset"], rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(ours["y"][-4:], model.initial_state()[-4:])
+    with pytest.raises(ValueError, match="no rest state"):
+        capsflow.CapsuleModel(c.with_overrides(["capsule.sphere=false"])).held_rest_state()
