@@ -25,7 +25,7 @@ struct MeshConfig {
 
 struct CapsuleConfig {
   double aspect_ratio = 3.0;
-  Axis axis = Axis::z;  // docs/model.md §7
+  Axis axis = Axis::x;  // horizontal, the paper's (docs/notes/capsule-axis.md)
   double bond_number = 1.0;
   double bending_ratio = 0.1;
   double spring_ratio = 100.0;
@@ -81,7 +81,7 @@ struct OutputConfig {
 };
 
 struct SolverConfig {
-  bool volume_correction = false;
+  bool volume_correction = true;  // model/capsule_model.hpp, correct_volume
   double near_distance = 3.0;
   // stokes/element_integrals.hpp; docs/performance.md measures 0.75.
   double subdivision_ratio = 1.0;

@@ -30,7 +30,8 @@ TEST(SimulationConfig, DefaultsAreThePaperBaseline) {
   EXPECT_EQ(c.capsule.spring_ratio, 100.0);
   EXPECT_EQ(c.forcing.tau, 3.15e-3);
   EXPECT_EQ(c.time.dt, 5e-5);
-  EXPECT_EQ(c.capsule.axis, Axis::z);
+  EXPECT_EQ(c.capsule.axis, Axis::x);
+  EXPECT_TRUE(c.solver.volume_correction);
 }
 
 TEST(SimulationConfig, ResolvedTomlRoundTrips) {
@@ -147,7 +148,7 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   c.flow = {BackgroundFlowType::simple_shear, 0.5};
   c.time = {1e-4, 20.0, IntegratorType::rk4, false};
   c.output = {10, 100, 1000, 60.0, {5.0, 20.0}, 7};
-  c.solver = {true,
+  c.solver = {false,
               4.0,
               0.75,
               SolverPrecision::mixed,
@@ -196,7 +197,7 @@ TEST(SimulationConfig, DifferencesListTheKeysWithBothValues) {
 TEST(SimulationConfig, DefaultTomlTextIsStable) {
   const std::string text = to_toml(SimulationConfig{});
   EXPECT_EQ(text.substr(0, text.find("[flow]")),
-            "[capsule]\naspect_ratio = 3.0\naxis = 'z'\nbending_ratio = 0.10000000000000001\n"
+            "[capsule]\naspect_ratio = 3.0\naxis = 'x'\nbending_ratio = 0.10000000000000001\n"
             "bond_number = 1.0\ndensity_ratio = 20.0\nlaw = 'skalak'\nskalak_c = 1.0\n"
             "sphere = true\nspontaneous_curvature = 'reference'\nspring_band = 0.5\n"
             "spring_band_edge = 'nodes'\nspring_band_taper = 0.0\nspring_ratio = 100.0\n"
