@@ -10,6 +10,7 @@
 #include "base/stop_request.hpp"
 #include "io/simulation_config.hpp"
 #include "run/ensemble.hpp"
+#include "run/rest_state_cache.hpp"
 
 namespace capsflow::apps {
 
@@ -53,6 +54,9 @@ void register_ensemble_command(CLI::App& app) {
     options.rank = mpi.rank();
     options.ranks = mpi.size();
     options.progress = !args->quiet;
+    // The settled start once, on rank 0, before any rank's workers start.
+    if (mpi.rank() == 0) prepare_settled_states({config}, options.progress);
+    mpi.barrier();
     const auto outcomes = mpi.gather_outcomes(run_ensemble(config, options));
     if (mpi.rank() != 0) {
       if (stop_requested())

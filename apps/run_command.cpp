@@ -8,6 +8,7 @@
 #include "apps/commands.hpp"
 #include "capsflow_default_config.hpp"
 #include "io/simulation_config.hpp"
+#include "run/initial_state.hpp"
 #include "run/simulation.hpp"
 
 namespace capsflow::apps {
@@ -42,7 +43,7 @@ void register_run_command(CLI::App& app) {
             : load_simulation_config(args->config, args->overrides);
     if (args->dry_run) {
       check_simulation_inputs(config);
-      std::printf("%s", to_toml(config).c_str());
+      std::printf("%s\n%s", dry_run_start(config).c_str(), to_toml(config).c_str());
       return;
     }
     RunOptions options;

@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
 #include "base/stop_request.hpp"
+#include "run/rest_state_cache.hpp"
 #include "run/simulation.hpp"
 #include "run/sweep.hpp"
 
@@ -71,6 +72,9 @@ void register_sweep_command(CLI::App& app) {
       return;
     }
     const MpiContext& mpi = MpiContext::instance();
+    // Every point's settled start once, on rank 0, before any rank's workers start.
+    if (mpi.rank() == 0) prepare_settled_states(sweep_point_configs(plan), !args->quiet);
+    mpi.barrier();
     const int failed = run_sweep(plan, mpi.rank(), mpi.size(), !args->quiet);
     mpi.barrier();
     if (stop_requested()) {

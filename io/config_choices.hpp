@@ -19,6 +19,7 @@ enum class ForcingType { random, sinusoidal, constant, none };  // forcing.type
 enum class SolverPrecision { double_precision, mixed };         // solver.precision
 enum class SphereGeometry { curved, flat };                     // solver.sphere_geometry
 enum class ForceDensity { lumped, consistent };                 // solver.force_density
+enum class RunStart { settled, reference };                     // run.start
 
 template <class E>
 struct Choice {
@@ -56,6 +57,7 @@ CAPSFLOW_CHOICES(SolverPrecision, {SolverPrecision::double_precision, "double"},
 CAPSFLOW_CHOICES(SphereGeometry, {SphereGeometry::curved, "curved"}, {SphereGeometry::flat, "flat"})
 CAPSFLOW_CHOICES(ForceDensity, {ForceDensity::lumped, "lumped"},
                  {ForceDensity::consistent, "consistent"})
+CAPSFLOW_CHOICES(RunStart, {RunStart::settled, "settled"}, {RunStart::reference, "reference"})
 #undef CAPSFLOW_CHOICES
 
 // "\"a\", \"b\", \"c\"": the choices as messages and the reference list them.

@@ -262,7 +262,9 @@ std::vector<ConfigField> make_schema() {
     count("run", "realization", [](auto& c) -> auto& { return c.run.realization; },
           "index of the realization (independent noise series per index)"),
     text("run", "initial_state", [](auto& c) -> auto& { return c.run.initial_state; },
-         "checkpoint.h5 of an earlier run of the same capsule ([mesh] and [capsule] equal) to start from (\"\": the reference shape)"),
+         "checkpoint.h5 of an earlier run of the same capsule ([mesh] and [capsule] equal) to start from (\"\": run.start)"),
+    choice("run", "start", [](auto& c) -> auto& { return c.run.start; },
+           "state at t = 0 when run.initial_state is \"\" (ignored otherwise): \"settled\" the capsule at rest under gravity (the held rest state, computed once and cached), \"reference\" the stress-free shape"),
   };
   // clang-format on
 }

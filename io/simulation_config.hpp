@@ -98,6 +98,9 @@ struct RunConfig {
   // e.g. the settled unforced capsule, so the fit window holds no settling transient. Relative
   // paths are taken from the working directory, as mesh.membrane_file.
   std::string initial_state;
+  // Without initial_state: the capsule at rest under gravity (run/rest_state_cache.hpp) or the
+  // stress-free reference shape, whose settling transient reaches into a fit window.
+  RunStart start = RunStart::settled;
   bool operator==(const RunConfig&) const = default;
 };
 

@@ -17,6 +17,7 @@
 #include "run/capsule_from_config.hpp"
 #include "run/capsule_stepper.hpp"
 #include "run/ensemble.hpp"
+#include "run/initial_state.hpp"
 #include "run/observables_row.hpp"
 #include "run/simulation.hpp"
 #include "run/stability_monitor.hpp"
@@ -73,7 +74,7 @@ struct Simulation : Serialised {
         stepper(model.model, c.time.integrator, c.time.dt,
                 [this](const StageTime& when) { return this->acceleration(when); }),
         stability(model.model, forcing, stepper, c.time, false),
-        y(model.model.initial_state()),
+        y(starting_state(c, model.model, false)),
         python_acceleration(std::move(acceleration)) {
     stability.choose_stages(step, y);
   }
@@ -230,7 +231,9 @@ file (io/checkpoint.hpp), as run.initial_state reads them.)doc");
   py::class_<Simulation>(m, "Simulation", R"doc(
 An in-memory simulation with full access to the state: the same model, forcing and integrator as
 `capsflow run` / capsflow.run, stepped from Python, writing no files. observables() returns the
-trajectory.csv row of the current state (bitwise equal to the row the run driver writes).
+trajectory.csv row of the current state (bitwise equal to the row the run driver writes). It starts
+where a run starts: run.initial_state, else run.start (the settled capsule by default, computed or
+read from the rest-state cache, run/rest_state_cache.hpp).
 
   Simulation(config, acceleration=None)
       acceleration: None = the configuration's forcing (random, sinusoidal, ...); or a Python

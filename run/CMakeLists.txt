@@ -6,6 +6,7 @@ add_library(capsflow_run
   initial_state.cpp
   observables_row.cpp
   progress_reporter.cpp
+  rest_state_cache.cpp
   run_folder.cpp
   run_outputs.cpp
   run_summary.cpp

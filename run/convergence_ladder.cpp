@@ -17,6 +17,7 @@
 #include "base/stop_request.hpp"
 #include "io/config_error.hpp"
 #include "io/json_writer.hpp"
+#include "run/rest_state_cache.hpp"
 
 namespace capsflow {
 namespace {
@@ -165,6 +166,14 @@ std::vector<LadderLevelOutcome> run_convergence_ladder(const SimulationConfig& c
                   options.settle_from);  // validates before anything runs
     fs::create_directories(level_directory(options.runs.out_dir, level));
   }
+  // Each level's settled start (run.start), computed on rank 0 before any settling run starts.
+  if (options.runs.rank == 0) {
+    std::vector<SimulationConfig> settles;
+    for (int level : options.levels)
+      settles.push_back(settle_config(config, level, options.settle_time, options.settle_from));
+    prepare_settled_states(settles, options.runs.progress);
+  }
+  if (options.barrier) options.barrier();
   settle_levels(config, options);
   if (options.barrier) options.barrier();
   if (stop_requested())

@@ -6,9 +6,10 @@
 //
 // Layout of the ladder folder DIR, for each level l:
 //   DIR/level_<l>/settle/realization_0000/  the unforced run (forcing.type = "none", volume
-//                                           correction on, t = 0 .. settle_time) from the
-//                                           reference shape or from settle_from's state, whose
-//                                           checkpoint.h5 is the level's settled state
+//                                           correction on, t = 0 .. settle_time) from the level's
+//                                           start (run.start: by default its rest state, computed
+//                                           before the settling runs) or from settle_from's state,
+//                                           whose checkpoint.h5 is the level's settled state
 //   DIR/level_<l>/realization_<k>/          the forced runs from that state (an ensemble folder
 //                                           `capsflow analyze` reads)
 //   DIR/convergence.csv, convergence.json   the table (write_convergence_table)
@@ -45,9 +46,9 @@ struct ConvergenceLadderOptions {
   EnsembleOptions runs{.out_dir = "capsflow-converge", .realizations = 4};
   std::vector<int> levels{2, 3, 4};  // consecutive, ascending
   double settle_time = 50.0;  // unforced run per level (the level-2 to 4 capsules settle by 50)
-  // Where each settling run starts: empty for the reference shape, else a state file path in
-  // which "{level}" stands for the membrane level (e.g. rest states from scripts/rest_state.py,
-  // which an unforced run then only has to confirm).
+  // Where each settling run starts: empty for the configuration's run.start (by default the
+  // level's rest state, which the unforced run then only has to confirm), else a state file path
+  // in which "{level}" stands for the membrane level (e.g. from scripts/rest_state.py).
   std::string settle_from;
   // Under MPI: all ranks' outcomes on rank 0, and a barrier (identity / nothing without MPI).
   std::function<std::vector<RealizationOutcome>(std::vector<RealizationOutcome>)> gather;

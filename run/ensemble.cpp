@@ -14,6 +14,7 @@
 #include "base/stop_request.hpp"
 #include "io/config_error.hpp"
 #include "io/json_writer.hpp"
+#include "run/rest_state_cache.hpp"
 #include "run/simulation.hpp"
 
 namespace capsflow {
@@ -70,6 +71,8 @@ std::vector<RealizationOutcome> run_ensemble(const SimulationConfig& config,
     if (i % options.ranks == options.rank)
       mine.push_back(options.first + static_cast<std::uint64_t>(i));
 
+  // The settled start is computed here once, not by each worker.
+  if (!mine.empty()) prepare_settled_states({config}, options.progress);
   std::vector<RealizationOutcome> outcomes(mine.size());
   std::atomic<std::size_t> next{0};
   std::mutex report;

@@ -21,11 +21,13 @@ void prepare_run_folder(const RunOptions& options) {
   fs::create_directories(dir);
 }
 
-void write_resolved_config(const fs::path& dir, const std::string& resolved, bool extended) {
+void write_resolved_config(const fs::path& dir, const std::string& resolved, bool extended,
+                           const std::string& start_line) {
   write_file_atomically(dir / "config.toml", [&](std::ostream& out) {
     out << "# capsflow " << code_version() << ", resolved configuration (format 1)"
-        << (extended ? ", extended" : "") << '\n'
-        << resolved;
+        << (extended ? ", extended" : "") << '\n';
+    if (!start_line.empty()) out << start_line << '\n';
+    out << resolved;
   });
 }
 

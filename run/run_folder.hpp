@@ -24,9 +24,10 @@ struct RunOptions {
 void prepare_run_folder(const RunOptions& options);
 
 // config.toml: the resolved configuration under a line naming the code version ("extended" when
-// a resume changed time.t_end, output.fit_window or time.stability_check).
+// a resume changed time.t_end, output.fit_window or time.stability_check) and, when given, a
+// comment line saying which state the run started from (run/initial_state.hpp, start_line).
 void write_resolved_config(const std::filesystem::path& dir, const std::string& resolved,
-                           bool extended);
+                           bool extended, const std::string& start_line = "");
 
 // --resume: the checkpoint of options.out_dir, checked against config (ConfigError when missing,
 // of another configuration, past time.t_end, or of another state size than `state_size`).

@@ -70,7 +70,9 @@ void write_summary(const std::filesystem::path& dir, const SimulationConfig& con
       .field("volume_drift", s.volume_drift)
       .field("wall_seconds", s.wall_seconds)
       .field("steps_per_second", s.steps_per_second)
-      .field("resumed", s.resumed);
+      .field("resumed", s.resumed)
+      .field("start", s.start)
+      .field("start_file", s.start_file);
   if (s.stability) {
     json.key("time_step_stability")
         .begin_object()

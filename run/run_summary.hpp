@@ -23,6 +23,8 @@ struct RunSummary {
   double steps_per_second = 0.0;
   std::int64_t steps = 0;
   bool resumed = false;
+  std::string start = "reference";  // run/initial_state.hpp, StartRecord
+  std::string start_file;
   std::optional<TimeStepStability> stability;  // time.stability_check: at the run's first state
 };
 

@@ -13,6 +13,7 @@
 #include "run/checkpointer.hpp"
 #include "run/initial_state.hpp"
 #include "run/progress_reporter.hpp"
+#include "run/rest_state_cache.hpp"
 #include "run/run_outputs.hpp"
 #include "run/stability_monitor.hpp"
 #include "run/time_step_stability.hpp"
@@ -27,13 +28,12 @@ struct Outcome {
   std::string message;
 };
 
-// The state a run starts from: the capsule at rest, or run.initial_state (read before the run
-// folder is touched, so that a bad initial_state leaves nothing behind). A resume replaces it.
-Eigen::VectorXd starting_state(const SimulationConfig& config, const RunOptions& options,
-                               const CapsuleModel& model) {
-  Eigen::VectorXd y = model.initial_state();
-  if (options.resume || config.run.initial_state.empty()) return y;
-  return saved_initial_state(config, y.size());
+// The state a run starts from (run/initial_state.hpp), made before the run folder is touched, so
+// that a bad initial_state leaves nothing behind. A resume replaces it.
+Eigen::VectorXd first_state(const SimulationConfig& config, const RunOptions& options,
+                            const CapsuleModel& model) {
+  if (options.resume) return model.initial_state();
+  return starting_state(config, model, options.progress);
 }
 
 // One run: its parts, and the loop that drives them.
@@ -53,7 +53,8 @@ class SimulationRun {
             model_, config.time.integrator, config.time.dt,
             [this](const StageTime& when) { return forcing_.total(when.step, when.fraction); }),
         stability_(model_, forcing_, stepper_, config.time, options.progress),
-        y_(starting_state(config, options, model_)) {}
+        y_(first_state(config, options, model_)),
+        start_(start_record(config)) {}
 
   RunSummary run();
 
@@ -77,12 +78,15 @@ class SimulationRun {
   CapsuleStepper stepper_;
   StabilityMonitor stability_;
   Eigen::VectorXd y_;
+  StartRecord start_;
   std::int64_t step_ = 0;
   double previous_wall_ = 0.0;
   RunSummary summary_;
 };
 
 RunSummary SimulationRun::run() {
+  summary_.start = start_.kind;
+  summary_.start_file = start_.file;
   start();
   const fs::path& dir = options_.out_dir;
   RunOutputs outputs(dir, config_, model_, forcing_, options_.resume ? step_ : -1);
@@ -115,7 +119,7 @@ void SimulationRun::start() {
     stability_.choose_stages(0, y_);
     summary_.stability = stability_.check_start(0, y_);
     prepare_run_folder(options_);
-    write_resolved_config(dir, resolved_, false);
+    write_resolved_config(dir, resolved_, false, start_line(start_));
     return;
   }
   const Checkpoint c = read_resume_checkpoint(options_, config_, y_.size());
@@ -129,7 +133,7 @@ void SimulationRun::start() {
     stability_.choose_stages(step_, y_);
   }
   summary_.stability = stability_.check_start(step_, y_);
-  if (c.config_toml != resolved_) write_resolved_config(dir, resolved_, true);
+  if (c.config_toml != resolved_) write_resolved_config(dir, resolved_, true, start_line(start_));
   summary_.resumed = true;
   if (options_.progress) {
     std::fprintf(stderr, "resuming %s from step %lld (t = %.6g)\n", dir.string().c_str(),
@@ -210,7 +214,12 @@ RunSummary run_simulation(const SimulationConfig& config, const RunOptions& opti
 void check_simulation_inputs(const SimulationConfig& config, bool time_step) {
   CapsuleModel model(make_capsule_setup(config));
   Eigen::VectorXd y = model.initial_state();
-  if (!config.run.initial_state.empty()) y = saved_initial_state(config, y.size());
+  if (!config.run.initial_state.empty()) {
+    y = saved_initial_state(config, y.size());
+  } else if (start_record(config).kind == "settled") {
+    // A dry run computes nothing: the stability check uses the cached state if there is one.
+    if (auto cached = cached_settled_state(config, y.size())) y = *cached;
+  }
   if (!time_step || !config.time.stability_check) return;
   BodyAcceleration forcing(make_forcing(config.forcing), config.forcing.gravity ? 1.0 : 0.0,
                            config.run.seed, config.run.realization, config.time.dt);

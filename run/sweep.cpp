@@ -15,6 +15,7 @@
 #include "io/simulation_config.hpp"
 #include "io/toml_reader.hpp"
 #include "run/ensemble.hpp"
+#include "run/rest_state_cache.hpp"
 
 namespace capsflow {
 namespace {
@@ -244,6 +245,13 @@ std::string sweep_point_name(std::size_t point) {
   return name;
 }
 
+std::vector<SimulationConfig> sweep_point_configs(const SweepPlan& plan) {
+  std::vector<SimulationConfig> configs;
+  for (std::size_t p = 0; p < plan.points.size(); ++p)
+    configs.push_back(sweep_point_config(plan, p));
+  return configs;
+}
+
 int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
   int failed = 0;
   fs::create_directories(plan.out_dir);
@@ -257,6 +265,8 @@ int run_sweep(const SweepPlan& plan, int rank, int ranks, bool progress) {
   }
   if (rank == 0)
     write_file_atomically(plan.out_dir / "sweep.csv", [&](std::ostream& out) { out << index; });
+  // Every point's settled start before the first point's workers (once per distinct capsule).
+  prepare_settled_states(sweep_point_configs(plan), progress && rank == 0);
   for (std::size_t p = 0; p < plan.points.size(); ++p) {
     const SimulationConfig config = sweep_point_config(plan, p);
     const std::string name = sweep_point_name(p);

@@ -38,6 +38,8 @@ SweepPlan load_sweep_plan(const std::filesystem::path& path,
 
 // Point p's configuration: the base, the plan's overrides, then the point's key = value pairs.
 SimulationConfig sweep_point_config(const SweepPlan& plan, std::size_t point);
+// Every point's configuration, in point order.
+std::vector<SimulationConfig> sweep_point_configs(const SweepPlan& plan);
 // Its folder under plan.out_dir: "point_000", "point_001", ...
 std::string sweep_point_name(std::size_t point);
 

@@ -1,3 +1,14 @@
+# Runs start settled by default (run.start): their rest states go to a cache in the build tree,
+# never into the user's home (run/rest_state_cache.hpp).
+set(CAPSFLOW_TEST_CACHE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rest-state-cache)
+# Gives every test added so far in the calling directory that cache.
+function(capsflow_isolate_cache)
+  get_directory_property(names TESTS)
+  foreach(name IN LISTS names)
+    set_property(TEST ${name} APPEND PROPERTY ENVIRONMENT CAPSFLOW_CACHE_DIR=${CAPSFLOW_TEST_CACHE_DIR})
+  endforeach()
+endfunction()
+
 # capsflow_add_test(NAME LABEL <unit|integration|verification> SOURCES ... LIBS ...)
 # One GoogleTest executable per call; each test case becomes a CTest test with the label.
 function(capsflow_add_test name)
@@ -5,7 +16,8 @@ function(capsflow_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} capsflow_options GTest::gtest GTest::gtest_main)
   # Passive OpenMP waits: spinning threads on a loaded machine slow a test 40-70x.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
+                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;CAPSFLOW_CACHE_DIR=${CAPSFLOW_TEST_CACHE_DIR}"
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 

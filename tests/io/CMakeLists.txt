@@ -7,3 +7,4 @@ add_test(NAME io.DryRunChecksWhatTheRunChecks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dry_run_test.sh $<TARGET_FILE:capsflow>)
 add_test(NAME reference.DocsAreCurrent
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_docs_test.sh $<TARGET_FILE:capsflow> ${PROJECT_SOURCE_DIR})
+capsflow_isolate_cache()

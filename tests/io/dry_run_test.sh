@@ -39,4 +39,13 @@ grep -q "run.initial_state" state.err || { echo "FAIL: missing initial state:"; 
 "$capsflow" run --out ok --dry-run > ok.toml || { echo "FAIL: the built-in default is refused"; exit 1; }
 grep -q "^membrane_level = " ok.toml || { echo "FAIL: no resolved configuration printed"; exit 1; }
 [ ! -e ok ] || { echo "FAIL: --dry-run wrote ok/"; exit 1; }
+
+# The start: a settled start names its cache file and says it would compute it, computing nothing.
+export CAPSFLOW_CACHE_DIR="$work/cache"
+"$capsflow" run --out ok --dry-run > settled.toml
+grep -q "^# start: settled, the held rest state in $work/cache/rest-state-.*(not cached yet" settled.toml ||
+  { echo "FAIL: --dry-run does not say how the run starts:"; head -2 settled.toml; exit 1; }
+[ ! -e "$work/cache" ] || { echo "FAIL: --dry-run computed the rest state"; exit 1; }
+"$capsflow" run --out ok --dry-run --set run.start=reference | grep -q "^# start: the reference shape" ||
+  { echo "FAIL: --dry-run with run.start = reference"; exit 1; }
 echo "dry-run checks: ok"

@@ -32,6 +32,7 @@ TEST(SimulationConfig, DefaultsAreThePaperBaseline) {
   EXPECT_EQ(c.time.dt, 5e-5);
   EXPECT_EQ(c.capsule.axis, Axis::x);
   EXPECT_TRUE(c.solver.volume_correction);
+  EXPECT_EQ(c.run.start, RunStart::settled);
 }
 
 TEST(SimulationConfig, ResolvedTomlRoundTrips) {
@@ -121,8 +122,9 @@ TEST(SimulationConfig, EveryChoiceKeyListsItsChoices) {
     expect_error("[" + std::string(f.section) + "]\n" + std::string(f.key) + " = \"bogus\"\n",
                  {f.name().c_str(), ("must be one of " + f.allowed).c_str(), "\"bogus\""});
   }
-  EXPECT_EQ(choice_keys, 10);  // axis, law, spontaneous_curvature, spring_band_edge, forcing.type,
-                               // flow.type, integrator, precision, sphere_geometry, force_density
+  EXPECT_EQ(choice_keys, 11);  // axis, law, spontaneous_curvature, spring_band_edge, forcing.type,
+                               // flow.type, integrator, precision, sphere_geometry, force_density,
+                               // run.start
 }
 
 // A configuration with every key away from its default survives to_toml -> parse, so the schema
@@ -155,7 +157,7 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
               SphereGeometry::flat,
               false,
               ForceDensity::consistent};
-  c.run = {42, 3, "settled.h5"};
+  c.run = {42, 3, "settled.h5", RunStart::reference};
   // One name per member: a member added to a struct without a test (and schema) change fails here.
   [[maybe_unused]] const auto& [m1, m2, m3] = c.mesh;
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14] =
@@ -165,8 +167,8 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   [[maybe_unused]] const auto& [t1, t2, t3, t4] = c.time;
   [[maybe_unused]] const auto& [o1, o2, o3, o4, o5, o6] = c.output;
   [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7] = c.solver;
-  [[maybe_unused]] const auto& [r1, r2, r3] = c.run;
-  EXPECT_EQ(config_schema().size(), 3u + 14 + 5 + 2 + 4 + 6 + 7 + 3);
+  [[maybe_unused]] const auto& [r1, r2, r3, r4] = c.run;
+  EXPECT_EQ(config_schema().size(), 3u + 14 + 5 + 2 + 4 + 6 + 7 + 4);
 
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back, c);

@@ -10,3 +10,4 @@ add_test(NAME plots.pytest COMMAND /usr/bin/python3 -m pytest ${CMAKE_CURRENT_SO
          --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_pytest)  # own basetemp: see tests/python/CMakeLists.txt
 set_tests_properties(plots.pytest PROPERTIES LABELS integration
                      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/python;MPLBACKEND=Agg")
+capsflow_isolate_cache()

@@ -24,3 +24,4 @@ foreach(file IN LISTS CAPSFLOW_PYTEST_FILES)
     TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CAPSFLOW_CLI=$<TARGET_FILE:capsflow>;OMP_NUM_THREADS=2")
 endforeach()
+capsflow_isolate_cache()

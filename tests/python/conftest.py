@@ -1,9 +1,14 @@
 """Shared fixtures: coarse meshes so that the whole suite stays well under a minute on 2 cores."""
 import os
+import tempfile
 
 import pytest
 
 import capsflow
+
+# Runs start settled by default: their rest states go to a temporary cache, not the user's home
+# (CTest sets one in the build tree).
+os.environ.setdefault("CAPSFLOW_CACHE_DIR", tempfile.mkdtemp(prefix="capsflow-cache-"))
 
 # The tiny run configuration of the Python-vs-CLI comparison (and of the stepper tests).
 TINY_OVERRIDES = [

@@ -143,9 +143,9 @@ def test_python_acceleration_equals_the_constant_forcing(tiny_config):
 
 
 def test_model_evaluate_with_runge_kutta_matches_the_stepper(tiny_config):
-    # The stepper's volume correction is off: the loop below has none.
+    # The loop below starts from the reference shape and has no volume correction.
     constant = tiny_config.with_overrides(['forcing.type="constant"', "forcing.amplitude=[0.5,0,0]",
-                                           "solver.volume_correction=false"])
+                                           "solver.volume_correction=false", "run.start=reference"])
     sim = capsflow.Simulation(constant)
     sim.advance(3)
     model = capsflow.CapsuleModel(constant)

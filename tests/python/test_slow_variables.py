@@ -24,7 +24,7 @@ def axial_run(cli, tmp_path_factory):
     overrides = ["mesh.membrane_level=1", "mesh.sphere_level=0", "time.dt=1e-3", "time.t_end=0.4",
                  "capsule.axis=x", "forcing.type=sinusoidal", "forcing.amplitude=[10,0,0]",
                  "forcing.period=0.2", "output.trajectory_every=10", "output.snapshot_every=50",
-                 "output.fit_window=[0,0.4]"]
+                 "output.fit_window=[0,0.4]", "run.start=reference"]  # the held rest state is twisted
     command = [cli, "run", "--out", str(out), "--quiet"]
     for o in overrides:
         command += ["--set", o]

@@ -11,7 +11,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 settings=(--quiet --set mesh.membrane_level=1 --set mesh.sphere_level=0 --set time.dt=1e-4
           --set time.t_end=0.2 --set output.trajectory_every=50 --set output.snapshot_every=0
-          --set output.fit_window=[0.0,0.2] --set forcing.type=random --set capsule.axis=z)
+          --set output.fit_window=[0.0,0.2] --set forcing.type=random --set capsule.axis=z
+          --set run.start=reference)  # the settled (twisted) start is not mirror-symmetric
 OMP_NUM_THREADS=1 "$capsflow" run --out "$work/a" "${settings[@]}" --set forcing.amplitude=[10,10,10] > /dev/null
 OMP_NUM_THREADS=1 "$capsflow" run --out "$work/b" "${settings[@]}" --set forcing.amplitude=[-10,10,10] > /dev/null
 PYTHONPATH="$(dirname "$0")/../../scripts" /usr/bin/python3 - "$work/a/trajectory.csv" "$work/b/trajectory.csv" <<'PY'

@@ -51,7 +51,8 @@ TEST_F(SphereClearanceTest, ASphereThatReachesTheMembraneStopsTheRun) {
   const SimulationConfig config = parse_simulation_config(
       "", {"mesh.membrane_level=1", "mesh.sphere_level=0", "forcing.type=\"none\"",
            "capsule.spring_ratio=0", "time.dt=1e-3", "time.t_end=8", "output.trajectory_every=10",
-           "output.snapshot_every=0", "output.fit_window=[0.0,1.0]"});
+           "output.snapshot_every=0", "output.fit_window=[0.0,1.0]",
+           "run.start=\"reference\""});  // without springs the sphere has no rest state
   RunOptions quiet;
   quiet.out_dir = dir_ / "sinking";
   quiet.progress = false;

@@ -25,16 +25,13 @@ namespace fs = std::filesystem;
 
 SimulationConfig capsule_config(int level, double dt, double t_end,
                                 const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> settings{"mesh.membrane_level=" + std::to_string(level),
-                                    "mesh.sphere_level=1",
-                                    "forcing.type=\"none\"",
-                                    "capsule.axis=\"x\"",
-                                    "time.dt=" + std::to_string(dt),
-                                    "time.t_end=" + std::to_string(t_end),
-                                    "output.trajectory_every=1",
-                                    "output.snapshot_every=0",
-                                    "output.fit_window=[0.0,1.0]",
-                                    "solver.sphere_geometry=\"flat\""};
+  std::vector<std::string> settings{
+      "mesh.membrane_level=" + std::to_string(level), "mesh.sphere_level=1",
+      "forcing.type=\"none\"", "capsule.axis=\"x\"", "time.dt=" + std::to_string(dt),
+      "time.t_end=" + std::to_string(t_end), "output.trajectory_every=1", "output.snapshot_every=0",
+      "output.fit_window=[0.0,1.0]", "solver.sphere_geometry=\"flat\"",
+      // The limits below are measured at the reference shape.
+      "run.start=\"reference\""};
   settings.insert(settings.end(), extra.begin(), extra.end());
   return parse_simulation_config("", settings);
 }

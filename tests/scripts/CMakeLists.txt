@@ -4,3 +4,4 @@
 add_test(NAME scripts.pytest COMMAND /usr/bin/python3 -m pytest ${CMAKE_CURRENT_SOURCE_DIR} -q -p no:cacheprovider
          --basetemp=${CMAKE_CURRENT_BINARY_DIR}/tmp_pytest)
 set_tests_properties(scripts.pytest PROPERTIES LABELS unit)
+capsflow_isolate_cache()

@@ -30,3 +30,4 @@ set_tests_properties(RigidCommand.BadAspectFails PROPERTIES LABELS integration W
 add_test(NAME RigidCommand.CurvedSpheroidIsRefused COMMAND capsflow rigid --shape spheroid --curved --level 1)
 set_tests_properties(RigidCommand.CurvedSpheroidIsRefused PROPERTIES LABELS integration
   PASS_REGULAR_EXPRESSION "nodes are not on one sphere")
+capsflow_isolate_cache()
