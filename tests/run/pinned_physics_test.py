@@ -48,7 +48,7 @@ def settled_sag(level, sphere_level, dt, t_end):
         row = run(capsflow, "examples/fig2a_az0.toml", work / f"settle{level}",
                   [f"mesh.membrane_level={level}", f"mesh.sphere_level={sphere_level}", f"time.dt={dt}",
                    f"time.t_end={t_end}", 'forcing.type="none"', "solver.volume_correction=true",
-                   'solver.sphere_geometry="flat"', "output.snapshot_every=0",
+                   'solver.sphere_geometry="flat"', 'run.start="reference"', "output.snapshot_every=0",
                    "output.trajectory_every=100", f"output.fit_window=[{t_end / 2},{t_end}]"])
         return {"step": row["step"], "sag": row["zc"] - row["zr"], "taylor": row["taylor"]}
     return compute
