@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `make demo`: the migration itself, on a coarse mesh, in a few minutes on 2 cores.
-#   1. the settled capsule of examples/demo.toml (energy minimisation, scripts/rest_state.py, the
-#      twisted state that unforced runs settle to);
+#   1. the settled capsule of examples/demo.toml: every run starts from it (run.start =
+#      "settled", the twisted rest state that unforced runs settle to, computed once into a cache);
 #   2. four realisations of horizontal random forcing from it, and the unforced baseline;
 #   3. u_z with its standard error, relative to the baseline, and whether it lies at least three
 #      standard errors below zero;
@@ -27,9 +27,10 @@ mkdir -p "$out"
 config="$root/examples/demo.toml"
 export OMP_NUM_THREADS=1
 
-echo "== 1. The settled capsule (a1/a2 = 3, Bo = 1, 162 membrane nodes): $out/settled.h5"
-PYTHONPATH="$build/python" "$python" "$here/rest_state.py" "$config" --mode held --out "$out/settled.h5"
-start=(--set "run.initial_state=$out/settled.h5" --quiet)
+export CAPSFLOW_CACHE_DIR="$out/cache"
+echo "== 1. The settled capsule (a1/a2 = 3, Bo = 1, 162 membrane nodes), the runs' start:"
+"$capsflow" run "$config" --dry-run | head -1
+start=(--quiet)
 
 echo
 echo "== 2. Four realisations of horizontal random forcing (A_x = A_y = 10, A_z = 0) and the"
