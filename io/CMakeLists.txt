@@ -5,6 +5,7 @@ target_link_libraries(capsflow_toml_reader PUBLIC capsflow_options PkgConfig::TO
 add_library(capsflow_io
   simulation_config.cpp
   config_schema.cpp
+  level_resolution.cpp
   hdf5_file.cpp
   snapshot_writer.cpp
   checkpoint.cpp

@@ -221,7 +221,7 @@ std::vector<ConfigField> make_schema() {
          "shear or extension rate"),
 
     real("time", "dt", [](auto& c) -> auto& { return c.time.dt; }, open_at_lo(0.0, 1.0),
-         "time step"),
+         "time step; not given: the measured step of mesh.membrane_level, 5e-4 at levels 0-4 and 1e-4 at level 5, at most forcing.tau for random forcing (io/level_resolution.hpp; the default shown is level 3's)"),
     real("time", "t_end", [](auto& c) -> auto& { return c.time.t_end; }, open_at_lo(0.0, 1e6),
          "end time of the run"),
     choice("time", "integrator", [](auto& c) -> auto& { return c.time.integrator; },

@@ -4,6 +4,7 @@
 
 #include "io/config_error.hpp"
 #include "io/config_schema.hpp"
+#include "io/level_resolution.hpp"
 #include "io/toml_reader.hpp"
 
 namespace capsflow {
@@ -49,6 +50,8 @@ SimulationConfig read(const toml::table& root) {
       throw ConfigError(source_prefix(*node) + f.name() + " " + e.what());
     }
   }
+  // No time.dt: the measured step of the membrane level (io/level_resolution.hpp).
+  if (!root.at_path("time.dt").node()) c.time.dt = level_time_step(c);
   for (const ConfigRule& r : config_rules()) {
     const std::string what = r.violation(c);
     if (what.empty()) continue;

@@ -58,7 +58,9 @@ struct FlowConfig {
 };
 
 struct TimeConfig {
-  double dt = 5e-5;
+  // A configuration that gives no time.dt takes its membrane level's measured step
+  // (io/level_resolution.hpp); this is that of the default level 3.
+  double dt = 5e-4;
   double t_end = 50.0;
   IntegratorType integrator = IntegratorType::rk2;
   bool stability_check = true;  // run/time_step_stability.hpp

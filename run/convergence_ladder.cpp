@@ -17,24 +17,13 @@
 #include "base/stop_request.hpp"
 #include "io/config_error.hpp"
 #include "io/json_writer.hpp"
+#include "io/level_resolution.hpp"
 #include "run/rest_state_cache.hpp"
 
 namespace capsflow {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The ladder's resolution per membrane level, in one place. dt is where accuracy, not stability,
-// sets it: the largest stable rk2 dt at the settled capsule falls 8x per level (4.46e-2, 1.02e-2,
-// 1.10e-3, 1.25e-4 at levels 2-5; docs/validation.md "Time-step stability", run/
-// time_step_stability.hpp), and dt = 5e-4 at level 4 agrees with dt = 1e-4 to 1e-4 of the
-// per-period sinking and with 5e-5 to 6e-6 of the excursions (docs/performance.md "The time step
-// each level allows"), so 5e-4 serves levels 1-4 at <= 46 % of their limit; level 5 needs 1e-4
-// (0.8 x its limit). The sphere: level 1 (80 triangles) up to membrane level 2, level 2 (320,
-// the paper's) above; at membrane level 2 the sphere's level moves the migration by 1.05x, within
-// 1.3 standard errors (docs/notes/reproduction-history.md, the level-4 ladder).
-constexpr LadderRung kRungs[] = {
-    {1, 1, 5e-4}, {2, 1, 5e-4}, {3, 2, 5e-4}, {4, 2, 5e-4}, {5, 2, 1e-4}};
 
 bool run_completed(const fs::path& run_dir) {
   std::ifstream in(run_dir / "summary.json");
@@ -86,11 +75,10 @@ void settle_levels(const SimulationConfig& config, const ConvergenceLadderOption
 }  // namespace
 
 LadderRung ladder_rung(int membrane_level, const SimulationConfig& config) {
-  for (const LadderRung& r : kRungs) {
-    if (r.membrane_level != membrane_level) continue;
-    LadderRung rung = r;
-    if (config.forcing.type == ForcingType::random) rung.dt = std::min(rung.dt, config.forcing.tau);
-    return rung;
+  if (const auto r = level_resolution(membrane_level)) {
+    SimulationConfig at_level = config;
+    at_level.mesh.membrane_level = membrane_level;
+    return {r->membrane_level, r->sphere_level, level_time_step(at_level)};
   }
   throw ConfigError("--levels: membrane level " + std::to_string(membrane_level) +
                     " has no measured time step; allowed levels are 1 to 5");

@@ -36,9 +36,9 @@ struct LadderRung {
   double dt;  // accurate and stable at this level, before the forcing's limit (ladder_rung)
 };
 
-// The rung of membrane level 1..5 for this configuration: the measured table (sources in
-// convergence_ladder.cpp), with dt <= forcing.tau for random forcing (the noise must be resolved).
-// ConfigError for other levels.
+// The rung of membrane level 1..5 for this configuration: the measured table
+// (io/level_resolution.hpp), with dt <= forcing.tau for random forcing (the noise must be
+// resolved). ConfigError for other levels.
 LadderRung ladder_rung(int membrane_level, const SimulationConfig& config);
 
 struct ConvergenceLadderOptions {

@@ -29,7 +29,7 @@ TEST(SimulationConfig, DefaultsAreThePaperBaseline) {
   EXPECT_EQ(c.capsule.bending_ratio, 0.1);
   EXPECT_EQ(c.capsule.spring_ratio, 100.0);
   EXPECT_EQ(c.forcing.tau, 3.15e-3);
-  EXPECT_EQ(c.time.dt, 5e-5);
+  EXPECT_EQ(c.time.dt, 5e-4);  // level 3's measured step (io/level_resolution.hpp)
   EXPECT_EQ(c.capsule.axis, Axis::x);
   EXPECT_TRUE(c.solver.volume_correction);
   EXPECT_EQ(c.run.start, RunStart::settled);
@@ -215,4 +215,29 @@ TEST(SimulationConfig, ReferenceListsEveryKey) {
 }
 
 }  // namespace
+// No time.dt: the membrane level's measured step (io/level_resolution.hpp), at most forcing.tau
+// for random forcing; a given time.dt is kept; a level without a measured step asks for one.
+TEST(SimulationConfig, TimeStepDefaultsToTheLevelsMeasuredStep) {
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=2"}).time.dt, 5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=0"}).time.dt, 5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=5"}).time.dt, 1e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=2", "forcing.tau=2e-4"}).time.dt,
+            2e-4);
+  EXPECT_EQ(parse_simulation_config(
+                "", {"mesh.membrane_level=2", "forcing.tau=2e-4", "forcing.type=\"none\""})
+                .time.dt,
+            5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=5", "time.dt=3e-5"}).time.dt, 3e-5);
+  // The resolved configuration records the step taken.
+  const SimulationConfig level5 = parse_simulation_config("", {"mesh.membrane_level=5"});
+  EXPECT_EQ(parse_simulation_config(to_toml(level5)), level5);
+  try {
+    parse_simulation_config("", {"mesh.membrane_level=6"});
+    ADD_FAILURE() << "level 6 took a default time step";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.dt"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parse_simulation_config("", {"mesh.membrane_level=6", "time.dt=1e-5"}));
+}
+
 }  // namespace capsflow
