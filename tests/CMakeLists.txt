@@ -16,8 +16,9 @@ function(capsflow_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} capsflow_options GTest::gtest GTest::gtest_main)
   # Passive OpenMP waits: spinning threads on a loaded machine slow a test 40-70x.
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
-                       ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;CAPSFLOW_CACHE_DIR=${CAPSFLOW_TEST_CACHE_DIR}"
+  # (One variable per property: gtest_discover_tests splits a list value.)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
+                       ENVIRONMENT_MODIFICATION CAPSFLOW_CACHE_DIR=set:${CAPSFLOW_TEST_CACHE_DIR}
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
