@@ -84,7 +84,7 @@ void register_converge_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--settle-from", args->settle_from,
                   "State each settling run starts from, {level} standing for the level "
-                  "(default: the reference shape)");
+                  "(default: run.start, by default the level's rest state)");
   cmd->add_option("--out", args->out, "Ladder folder")->capture_default_str();
   cmd->add_option("--set", args->overrides, "Override a key: section.key=value (repeatable)");
   cmd->add_flag("--quiet", args->quiet, "No progress lines");
