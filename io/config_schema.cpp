@@ -231,7 +231,7 @@ std::vector<ConfigField> make_schema() {
          "shear or extension rate"),
 
     real("time", "dt", [](auto& c) -> auto& { return c.time.dt; }, open_at_lo(0.0, 1.0),
-         "time step"),
+         "time step; not given: the measured step of mesh.membrane_level, 5e-4 at levels 0-4 and 1e-4 at level 5, at most forcing.tau for random forcing (io/level_resolution.hpp; the default shown is level 3's)"),
     real("time", "t_end", [](auto& c) -> auto& { return c.time.t_end; }, open_at_lo(0.0, 1e6),
          "end time of the run"),
     choice("time", "integrator", [](auto& c) -> auto& { return c.time.integrator; },
@@ -272,7 +272,9 @@ std::vector<ConfigField> make_schema() {
     count("run", "realization", [](auto& c) -> auto& { return c.run.realization; },
           "index of the realization (independent noise series per index)"),
     text("run", "initial_state", [](auto& c) -> auto& { return c.run.initial_state; },
-         "checkpoint.h5 of an earlier run of the same capsule ([mesh] and [capsule] equal) to start from (\"\": the reference shape)"),
+         "checkpoint.h5 of an earlier run of the same capsule ([mesh] and [capsule] equal) to start from (\"\": run.start)"),
+    choice("run", "start", [](auto& c) -> auto& { return c.run.start; },
+           "state at t = 0 when run.initial_state is \"\" (ignored otherwise): \"settled\" the capsule at rest under gravity (the held rest state, computed once and cached), \"reference\" the stress-free shape"),
   };
   // clang-format on
 }

@@ -25,7 +25,7 @@ struct MeshConfig {
 
 struct CapsuleConfig {
   double aspect_ratio = 3.0;
-  Axis axis = Axis::z;  // docs/model.md §7
+  Axis axis = Axis::x;  // horizontal, the paper's (docs/notes/capsule-axis.md)
   double bond_number = 1.0;
   double bending_ratio = 0.1;
   double spring_ratio = 100.0;
@@ -63,7 +63,9 @@ struct FlowConfig {
 };
 
 struct TimeConfig {
-  double dt = 5e-5;
+  // A configuration that gives no time.dt takes its membrane level's measured step
+  // (io/level_resolution.hpp); this is that of the default level 3.
+  double dt = 5e-4;
   double t_end = 50.0;
   IntegratorType integrator = IntegratorType::rk2;
   bool stability_check = true;  // run/time_step_stability.hpp
@@ -86,7 +88,7 @@ struct OutputConfig {
 };
 
 struct SolverConfig {
-  bool volume_correction = false;
+  bool volume_correction = true;  // model/capsule_model.hpp, correct_volume
   double near_distance = 3.0;
   // stokes/element_integrals.hpp; docs/performance.md measures 0.75.
   double subdivision_ratio = 1.0;
@@ -103,6 +105,9 @@ struct RunConfig {
   // e.g. the settled unforced capsule, so the fit window holds no settling transient. Relative
   // paths are taken from the working directory, as mesh.membrane_file.
   std::string initial_state;
+  // Without initial_state: the capsule at rest under gravity (run/rest_state_cache.hpp) or the
+  // stress-free reference shape, whose settling transient reaches into a fit window.
+  RunStart start = RunStart::settled;
   bool operator==(const RunConfig&) const = default;
 };
 

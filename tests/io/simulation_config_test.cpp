@@ -29,8 +29,10 @@ TEST(SimulationConfig, DefaultsAreThePaperBaseline) {
   EXPECT_EQ(c.capsule.bending_ratio, 0.1);
   EXPECT_EQ(c.capsule.spring_ratio, 100.0);
   EXPECT_EQ(c.forcing.tau, 3.15e-3);
-  EXPECT_EQ(c.time.dt, 5e-5);
-  EXPECT_EQ(c.capsule.axis, Axis::z);
+  EXPECT_EQ(c.time.dt, 5e-4);  // level 3's measured step (io/level_resolution.hpp)
+  EXPECT_EQ(c.capsule.axis, Axis::x);
+  EXPECT_TRUE(c.solver.volume_correction);
+  EXPECT_EQ(c.run.start, RunStart::settled);
 }
 
 TEST(SimulationConfig, ResolvedTomlRoundTrips) {
@@ -120,9 +122,10 @@ TEST(SimulationConfig, EveryChoiceKeyListsItsChoices) {
     expect_error("[" + std::string(f.section) + "]\n" + std::string(f.key) + " = \"bogus\"\n",
                  {f.name().c_str(), ("must be one of " + f.allowed).c_str(), "\"bogus\""});
   }
-  EXPECT_EQ(choice_keys, 14);  // axis, law, spontaneous_curvature, spring_band_edge, spring_law,
+  EXPECT_EQ(choice_keys, 15);  // axis, law, spontaneous_curvature, spring_band_edge, spring_law,
                                // spring_anchor, spring_region, spring_weight, forcing.type,
-                               // flow.type, integrator, precision, sphere_geometry, force_density
+                               // flow.type, integrator, precision, sphere_geometry, force_density,
+                               // run.start
 }
 
 // A configuration with every key away from its default survives to_toml -> parse, so the schema
@@ -150,14 +153,14 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   c.flow = {BackgroundFlowType::simple_shear, 0.5};
   c.time = {1e-4, 20.0, IntegratorType::rk4, false};
   c.output = {10, 100, 1000, 60.0, {5.0, 20.0}, 7};
-  c.solver = {true,
+  c.solver = {false,
               4.0,
               0.75,
               SolverPrecision::mixed,
               SphereGeometry::flat,
               false,
               ForceDensity::consistent};
-  c.run = {42, 3, "settled.h5"};
+  c.run = {42, 3, "settled.h5", RunStart::reference};
   // One name per member: a member added to a struct without a test (and schema) change fails here.
   [[maybe_unused]] const auto& [m1, m2, m3] = c.mesh;
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
@@ -167,8 +170,8 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   [[maybe_unused]] const auto& [t1, t2, t3, t4] = c.time;
   [[maybe_unused]] const auto& [o1, o2, o3, o4, o5, o6] = c.output;
   [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7] = c.solver;
-  [[maybe_unused]] const auto& [r1, r2, r3] = c.run;
-  EXPECT_EQ(config_schema().size(), 3u + 19 + 5 + 2 + 4 + 6 + 7 + 3);
+  [[maybe_unused]] const auto& [r1, r2, r3, r4] = c.run;
+  EXPECT_EQ(config_schema().size(), 3u + 19 + 5 + 2 + 4 + 6 + 7 + 4);
 
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back, c);
@@ -237,7 +240,7 @@ TEST(SimulationConfig, DifferencesListTheKeysWithBothValues) {
 TEST(SimulationConfig, DefaultTomlTextIsStable) {
   const std::string text = to_toml(SimulationConfig{});
   EXPECT_EQ(text.substr(0, text.find("[flow]")),
-            "[capsule]\naspect_ratio = 3.0\naxis = 'z'\nbending_ratio = 0.10000000000000001\n"
+            "[capsule]\naspect_ratio = 3.0\naxis = 'x'\nbending_ratio = 0.10000000000000001\n"
             "bond_number = 1.0\ndensity_ratio = 20.0\nlaw = 'skalak'\nskalak_c = 1.0\n"
             "sphere = true\nspontaneous_curvature = 'reference'\nspring_anchor = 'surface'\n"
             "spring_band = 0.5\nspring_band_edge = 'nodes'\nspring_band_taper = 0.0\n"
@@ -254,4 +257,29 @@ TEST(SimulationConfig, ReferenceListsEveryKey) {
 }
 
 }  // namespace
+// No time.dt: the membrane level's measured step (io/level_resolution.hpp), at most forcing.tau
+// for random forcing; a given time.dt is kept; a level without a measured step asks for one.
+TEST(SimulationConfig, TimeStepDefaultsToTheLevelsMeasuredStep) {
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=2"}).time.dt, 5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=0"}).time.dt, 5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=5"}).time.dt, 1e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=2", "forcing.tau=2e-4"}).time.dt,
+            2e-4);
+  EXPECT_EQ(parse_simulation_config(
+                "", {"mesh.membrane_level=2", "forcing.tau=2e-4", "forcing.type=\"none\""})
+                .time.dt,
+            5e-4);
+  EXPECT_EQ(parse_simulation_config("", {"mesh.membrane_level=5", "time.dt=3e-5"}).time.dt, 3e-5);
+  // The resolved configuration records the step taken.
+  const SimulationConfig level5 = parse_simulation_config("", {"mesh.membrane_level=5"});
+  EXPECT_EQ(parse_simulation_config(to_toml(level5)), level5);
+  try {
+    parse_simulation_config("", {"mesh.membrane_level=6"});
+    ADD_FAILURE() << "level 6 took a default time step";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.dt"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parse_simulation_config("", {"mesh.membrane_level=6", "time.dt=1e-5"}));
+}
+
 }  // namespace capsflow

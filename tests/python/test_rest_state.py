@@ -141,3 +141,17 @@ def test_a_line_search_step_through_an_inverted_surface_is_shortened_not_fatal()
         assert "residual" in str(e)
     else:
         assert state["residual"] < 1e-4
+
+
+def test_cpp_held_rest_state_agrees_with_scipy():
+    # model/rest_state.hpp (LBFGSpp), the settled start's solver, against mode "held" here.
+    c = config(2)
+    model = capsflow.CapsuleModel(c)
+    ours = model.held_rest_state(tolerance=1e-7)
+    theirs = capsflow.rest_state(c, mode="held", tolerance=1e-7)
+    assert ours["residual"] < 1e-6
+    assert abs(ours["energy"] - theirs["energy"]) < 1e-10
+    np.testing.assert_allclose(ours["offset"], theirs["offset"], rtol=0, atol=1e-6)
+    np.testing.assert_array_equal(ours["y"][-4:], model.initial_state()[-4:])
+    with pytest.raises(ValueError, match="no rest state"):
+        capsflow.CapsuleModel(c.with_overrides(["capsule.sphere=false"])).held_rest_state()

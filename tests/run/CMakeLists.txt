@@ -14,6 +14,7 @@ capsflow_add_test(run_unit_tests LABEL unit
   SOURCES sweep_and_analysis_test.cpp ensemble_rank_share_test.cpp initial_state_test.cpp sphere_clearance_test.cpp
           run_folder_test.cpp observables_row_test.cpp divergence_guard_test.cpp capsule_stepper_test.cpp
           stability_monitor_test.cpp checkpointer_test.cpp progress_reporter_test.cpp run_summary_test.cpp
+          rest_state_cache_test.cpp
   LIBS capsflow_run)
 # The column table test reads docs/reference/output-formats.md.
 target_compile_definitions(run_unit_tests PRIVATE CAPSFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -49,3 +50,4 @@ add_test(NAME run.AtlasDriverScoresAndResumes
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/atlas_smoke_test.py ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(run.AtlasDriverScoresAndResumes PROPERTIES LABELS integration TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python:${PROJECT_SOURCE_DIR}/python;OMP_WAIT_POLICY=PASSIVE")
+capsflow_isolate_cache()
