@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/mpi_context.hpp"
 #include "base/stop_request.hpp"
+#include "run/initial_state.hpp"
 #include "run/rest_state_cache.hpp"
 #include "run/simulation.hpp"
 #include "run/sweep.hpp"
@@ -16,8 +17,9 @@
 namespace capsflow::apps {
 namespace {
 
-// What a sweep would run: one line per point with its values, step count and initial state, so a
-// week-long sweep's typos and missing settled states show before it starts. Each point's capsule
+// What a sweep would run: one line per point with its values, step count and start (its initial
+// state, or the settled state and whether it is cached), so a week-long sweep's typos and missing
+// settled states show before it starts. Each point's capsule
 // and initial state are checked as its runs would check them (the time step's stability estimate,
 // seconds a point, is left to the runs); an initial state that does not exist yet (an earlier
 // sweep makes it) is only noted.
@@ -38,6 +40,8 @@ void print_sweep_plan(const SweepPlan& plan) {
     std::printf("  (%lld steps", static_cast<long long>(point_steps));
     if (state_missing)
       std::printf("; initial state %s not found yet", config.run.initial_state.c_str());
+    else
+      std::printf("; %s", dry_run_start(config).substr(2).c_str());  // without the "# "
     std::printf(")\n");
   }
   std::printf("sweep %s: %zu points x %d realisations, %lld RK steps in all; nothing was run\n",

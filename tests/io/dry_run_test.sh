@@ -56,4 +56,10 @@ grep -q "^# start: settled, the held rest state in $work/cache/rest-state-.*(not
 [ ! -e "$work/cache" ] || { echo "FAIL: --dry-run computed the rest state"; exit 1; }
 "$capsflow" run --out ok --dry-run --set run.start=reference | grep -q "^# start: the reference shape" ||
   { echo "FAIL: --dry-run with run.start = reference"; exit 1; }
+printf '[mesh]\nmembrane_level = 1\nsphere_level = 0\n' > point.toml
+printf 'base = "point.toml"\nout = "swept"\n[parameters]\n"capsule.bond_number" = [1.0, 2.0]\n' > points.toml
+"$capsflow" sweep points.toml --dry-run > points.out 2> points.err || { echo "FAIL: sweep --dry-run"; cat points.err; exit 1; }
+[ "$(grep -c "start: settled, the held rest state in $work/cache/rest-state-.*(not cached yet" points.out)" -eq 2 ] ||
+  { echo "FAIL: sweep --dry-run does not give each point's start:"; cat points.out; exit 1; }
+[ ! -e "$work/cache" ] && [ ! -e swept ] || { echo "FAIL: sweep --dry-run computed or wrote"; exit 1; }
 echo "dry-run checks: ok"
