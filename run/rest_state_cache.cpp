@@ -95,6 +95,7 @@ fs::path rest_state_cache_directory() {
 std::string rest_state_inputs(const SimulationConfig& config) {
   std::ostringstream key;
   key << "# capsflow rest state, cache format " << kRestStateCacheVersion << "\n"
+      << "code_version = '" << code_version() << "'\n"
       << "mode = 'held'\ntwist_degrees = " << kSettledOptions.twist_degrees
       << "\ntolerance = " << kSettledOptions.tolerance
       << "\ngravity = " << (config.forcing.gravity ? "true" : "false") << "\n";

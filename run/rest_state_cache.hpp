@@ -28,7 +28,8 @@ std::filesystem::path rest_state_cache_directory();
 // What the rest state depends on, as canonical text: the format version, the solver's settings
 // (mode held, the twist seed, the tolerance), forcing.gravity (the load), the resolved [mesh] and
 // [capsule] sections (to_toml) and, with mesh.membrane_file, a hash of that file's bytes. Nothing
-// else enters CapsuleModel::potential_energy.
+// else enters CapsuleModel::potential_energy, except the code that evaluates it: the code version
+// is part of the key, so a new version never starts from a state an older energy settled.
 std::string rest_state_inputs(const SimulationConfig& config);
 
 std::filesystem::path rest_state_file(const SimulationConfig& config);

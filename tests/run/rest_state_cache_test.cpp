@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/code_version.hpp"
 #include "io/trajectory_writer.hpp"
 #include "run/capsule_from_config.hpp"
 #include "run/initial_state.hpp"
@@ -73,6 +74,8 @@ TEST_F(SettledStartTest, KeyHoldsExactlyTheEnergysInputs) {
                              "output.trajectory_every=5", "solver.volume_correction=false",
                              "solver.sphere_geometry=\"flat\"", "run.realization=3"})
     EXPECT_EQ(rest_state_inputs(unforced({change})), key) << change;
+  // The code that evaluates the energy: a new version settles afresh.
+  EXPECT_NE(key.find("code_version = '" + code_version() + "'"), std::string::npos) << key;
   EXPECT_EQ(rest_state_file(base).parent_path(), dir_ / "cache");
   EXPECT_NE(rest_state_file(base), rest_state_file(unforced({"capsule.bond_number=2.0"})));
 }
