@@ -165,10 +165,13 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
         return field
 
     def unpack(v):
-        """z (3, N), its surface, the scale to V0, the sphere centre and rotation vector."""
+        """z (3, N), its surface, the scale to V0 (None for an inverted surface), the sphere
+        centre and rotation vector."""
         z = v[:3 * n].reshape(3, n)
         surface = _capsflow.SurfaceMesh(np.ascontiguousarray(z), triangles, False)
-        return z, surface, (v0 / surface.volume()) ** (1.0 / 3.0), v[3 * n:3 * n + 3], v[3 * n + 3:]
+        volume = surface.volume()
+        scale = (v0 / volume) ** (1.0 / 3.0) if volume > 0.0 else None  # None: inside out
+        return z, surface, scale, v[3 * n:3 * n + 3], v[3 * n + 3:]
 
     def state_of(z, scale, centre, w):
         q = _quaternion_of(_rotation_matrix(w) @ rotation_start)
@@ -179,13 +182,12 @@ def rest_state(config, mode="symmetric", twist_degrees=None, b=(0.0, 0.0, -1.0),
         return state_of(z, scale, centre, w)
 
     def energy_and_gradient(v):
-        if _capsflow.SurfaceMesh(np.ascontiguousarray(v[:3 * n].reshape(3, n)), triangles,
-                                 False).volume() <= 0.0:
+        z, surface, scale, centre, w = unpack(v)
+        if scale is None:
             # A trial step of the line search turned the surface inside out (a long first step
             # on a soft mode, e.g. a narrow spring ring): no state has that shape, so report an
             # energy above every state's and let the line search shorten the step.
             return np.inf, np.zeros_like(v)
-        z, surface, scale, centre, w = unpack(v)
         energy, g = model.potential_energy(state_of(z, scale, centre, w), b)
         dx = g["nodes"]
         # x = s z with s = (V0 / V(z))^(1/3): dU/dz = s G - (G.z) s / (3 V) dV/dz, dV/dz = N_i(z)
