@@ -145,8 +145,10 @@ class Atlas:
         return path
 
     def runs(self, name, level, overrides):
-        """The runs of one choice: (folder, command) pairs, unfinished ones only. Above
-        SCORED_LEVEL only the migration (i) is run."""
+        """The runs of one choice: (phase, folder, command), unfinished ones only. Above
+        SCORED_LEVEL only the migration (i) is run. Phase 0 scores features (i) and (ii), phase 1
+        adds the a1/a2 = 4 runs of (iii), phase 2 the finer levels: run in phase order, a bounded
+        session scores every choice on the cheaper features first."""
         base = self.folder(name, level)
         todo = []
         for aspect in (3, 4) if level <= SCORED_LEVEL else (3,):
@@ -154,20 +156,22 @@ class Atlas:
             keys = common_settings(level, aspect) + overrides + [
                 f"run.initial_state={start.resolve()}", f"time.t_end={self.t_end:g}",
                 f"output.fit_window=[{self.window[0]:g},{self.window[1]:g}]"]
-            todo.append((base / f"null_a{aspect}", "fig2a_az0.toml",
+            phase = 2 if level > SCORED_LEVEL else (0 if aspect == 3 else 1)
+            todo.append((phase, base / f"null_a{aspect}", "fig2a_az0.toml",
                          keys + ["forcing.type=none"]))
             for k in range(self.realizations):
-                todo.append((base / f"az0_a{aspect}" / f"realization_{k:04d}", "fig2a_az0.toml",
+                todo.append((phase, base / f"az0_a{aspect}" / f"realization_{k:04d}",
+                             "fig2a_az0.toml",
                              keys + [f"run.realization={k}"]))
         if level <= SCORED_LEVEL:
             start = self.rest_state(name, level, overrides, 3)
-            todo.append((base / "sinusoidal", "fig2bc_sinusoidal.toml",
+            todo.append((0, base / "sinusoidal", "fig2bc_sinusoidal.toml",
                          common_settings(level, 3) + overrides + [
                              f"run.initial_state={start.resolve()}",
                              f"time.t_end={self.sinusoidal_t_end:g}",
                              f"output.fit_window=[1,{self.sinusoidal_t_end:g}]"]))
-        return [(d, [self.capsflow, "run", str(EXAMPLES / example), "--out", str(d), "--quiet"]
-                 + sets(keys)) for d, example, keys in todo
+        return [(phase, d, [self.capsflow, "run", str(EXAMPLES / example), "--out", str(d),
+                            "--quiet"] + sets(keys)) for phase, d, example, keys in todo
                 if status(d) not in ("completed", "diverged")]  # a diverged run would again
 
     def execute(self, run_dir, cmd):
@@ -323,9 +327,10 @@ def main():
             print(f"{name}_L{level}: {failures[(name, level)]}", file=sys.stderr, flush=True)
     errors = {}
     if not args.analyze_only:
+        todo.sort(key=lambda run: run[0])  # stable: choice order within a phase
         print(f"{len(todo)} runs to do on {args.jobs} jobs", flush=True)
         with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-            for run_dir, error in pool.map(lambda run: atlas.execute(*run), todo):
+            for run_dir, error in pool.map(lambda run: atlas.execute(*run[1:]), todo):
                 if error:
                     errors[run_dir] = error
                     print(f"{run_dir}: {error}", file=sys.stderr, flush=True)
