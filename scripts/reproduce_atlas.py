@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The atlas of the paper's open model choices (docs/reproduction/atlas.md).
+"""The atlas of the paper's open model choices (docs/reproduction/atlas.md reads its table).
 
 Each choice (a set of configuration keys, CHOICES below) is scored at one membrane level on
   (i)   the A_z = 0 migration u_z: `realizations` runs of horizontal random forcing (A_x = A_y = 10)
@@ -24,7 +24,8 @@ every intermediate number, for every choice that has a folder under OUT (not onl
 Usage:
   PYTHONPATH=build/python:python /usr/bin/python3 scripts/reproduce_atlas.py BUILD OUT \\
       [--choices NAME ...] [--jobs 2] [--realizations 4] [--table docs/reproduction/atlas.csv]
-  --list prints the choices; --analyze-only scores what has finished.
+  --list prints the choices; --analyze-only scores what has finished; --markdown prints the table
+  as the report quotes it.
 """
 
 import argparse
@@ -287,6 +288,37 @@ def write_table(rows, details, table, window):
     tmp.replace(js)
 
 
+PAPER_UZ = -4.6e-3  # c0 A^2 tau with the paper's c0 = -1.47e-2, A = 10, tau = 3.15e-3
+
+
+def markdown(details):
+    """The atlas as a Markdown table (the report's page quotes it), from write_table's details."""
+    def pm(value, error, fmt, error_fmt="%.1e"):
+        if value is None:
+            return ""
+        return fmt % value + ("" if error is None else " +- " + error_fmt % error)
+
+    lines = ["| choice | level | start | u_z | x baseline | x paper | Fig. 2c order (V_z out, back) "
+             "| a1/a2 4 / 3 | u_axis |", "|---" * 9 + "|"]
+    for e in details:
+        start = e["start"].get("a3", "")
+        if e["failure"]:
+            lines.append(f"| {e['choice']} | {e['level']} | none | {e['failure'][:60]} |||||| |")
+            continue
+        stroke = ""
+        if e["stroke_order_matches"] is not None:
+            s = e["stroke"]
+            stroke = ("yes" if e["stroke_order_matches"] else "no") + \
+                " (%+.1e, %+.1e)" % (s["rigid_dz_out"], s["rigid_dz_back"])
+        paper = "" if e["u_z"] is None else "%.3f" % (e["u_z"] / PAPER_UZ)
+        lines.append(" | ".join([
+            f"| {e['choice']}", str(e["level"]), start, pm(e["u_z"], e["se"], "%.2e"),
+            pm(e["ratio_to_baseline"], e["ratio_se"], "%.2f", "%.2f"), paper, stroke,
+            pm(e["aspect_growth"], e["aspect_growth_se"], "%.2f", "%.2f"),
+            pm(e["u_axis"], e["u_axis_se"], "%+.1e")]) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("build")
@@ -302,6 +334,7 @@ def main():
     p.add_argument("--table", default=str(ROOT / "docs" / "reproduction" / "atlas.csv"))
     p.add_argument("--list", action="store_true")
     p.add_argument("--analyze-only", action="store_true")
+    p.add_argument("--markdown", action="store_true", help="print the table as Markdown too")
     args = p.parse_args()
     if args.list:
         for name, level, overrides in CHOICES:
@@ -341,6 +374,8 @@ def main():
     scored.sort(key=lambda c: (c[1], c[0] != "baseline", order.index(c[0]) if c[0] in order else 0))
     rows, details = score(atlas, scored, failures)
     write_table(rows, details, args.table, atlas.window)
+    if args.markdown:
+        print(markdown(details))
     for r in rows:
         print(", ".join(f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}"
                         for k, v in r.items()))
