@@ -43,26 +43,27 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 
-# name, membrane level, overrides; "baseline" must come first at each level used.
+# name, membrane level, overrides; "baseline" must come first at each level used. Within a phase
+# the runs go in this order: the layouts and laws never scored before, then the earlier choices.
 CHOICES = [
     ("baseline", 2, []),
     ("band_0.25", 2, ["capsule.spring_band=0.25"]),
-    ("band_0.15", 2, ["capsule.spring_band=0.15"]),
-    ("band_0.1", 2, ["capsule.spring_band=0.1"]),
-    ("every_node", 2, ["capsule.spring_band=1.0"]),
-    ("skalak_c_0.1", 2, ["capsule.skalak_c=0.1"]),
-    ("skalak_c_10", 2, ["capsule.skalak_c=10"]),
-    ("springs_soft_4x", 2, ["capsule.spring_ratio=25"]),
-    ("zero_spontaneous_curvature", 2, ["capsule.spontaneous_curvature=zero"]),
     ("below_plane", 2, ["capsule.spring_region=below_plane", "capsule.spring_cut_height=0"]),
-    ("centre_anchors", 2, ["capsule.spring_anchor=centre"]),
-    ("per_node_stiffness", 2, ["capsule.spring_weight=node"]),
     ("displacement", 2, ["capsule.spring_law=displacement"]),
-    ("displacement_band_0.15", 2, ["capsule.spring_law=displacement", "capsule.spring_band=0.15"]),
-    ("displacement_every_node", 2, ["capsule.spring_law=displacement", "capsule.spring_band=1.0"]),
     ("displacement_below_plane", 2, ["capsule.spring_law=displacement",
                                      "capsule.spring_region=below_plane",
                                      "capsule.spring_cut_height=0"]),
+    ("centre_anchors", 2, ["capsule.spring_anchor=centre"]),
+    ("per_node_stiffness", 2, ["capsule.spring_weight=node"]),
+    ("band_0.1", 2, ["capsule.spring_band=0.1"]),
+    ("band_0.15", 2, ["capsule.spring_band=0.15"]),
+    ("displacement_band_0.15", 2, ["capsule.spring_law=displacement", "capsule.spring_band=0.15"]),
+    ("displacement_every_node", 2, ["capsule.spring_law=displacement", "capsule.spring_band=1.0"]),
+    ("skalak_c_0.1", 2, ["capsule.skalak_c=0.1"]),
+    ("every_node", 2, ["capsule.spring_band=1.0"]),
+    ("skalak_c_10", 2, ["capsule.skalak_c=10"]),
+    ("springs_soft_4x", 2, ["capsule.spring_ratio=25"]),
+    ("zero_spontaneous_curvature", 2, ["capsule.spontaneous_curvature=zero"]),
     ("baseline", 3, []),
     ("skalak_c_0.1_band_0.25", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25"]),
 ]
