@@ -189,13 +189,14 @@ class Atlas:
         return run_dir, None
 
     def velocities(self, ensemble, baseline):
-        """Per-realisation velocity (3,) relative to the baseline run, by name."""
+        """Per-realisation velocity (3,) relative to the baseline run, by name, of the completed
+        realisations only (analyze also fits a run still going, over the part of the window it
+        has reached)."""
         cmd = [self.capsflow, "analyze", str(ensemble), "--baseline", str(baseline),
                "--window", f"{self.window[0]:g}:{self.window[1]:g}", "--json"]
         result = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
         return {r["directory"]: np.array(r["velocity"]) for r in result["realizations"]
-                if r.get("velocity") is not None}
-
+                if r.get("velocity") is not None and completed(ensemble / r["directory"])}
 
 
 def stroke_order(run_dir):
@@ -299,12 +300,12 @@ def markdown(details):
             return ""
         return fmt % value + ("" if error is None else " +- " + error_fmt % error)
 
-    lines = ["| choice | level | start | u_z | x baseline | x paper | Fig. 2c order (V_z out, back) "
-             "| a1/a2 4 / 3 | u_axis |", "|---" * 9 + "|"]
+    lines = ["| choice | level | start | runs | u_z | x baseline | x paper "
+             "| Fig. 2c order (V_z out, back) | a1/a2 4 / 3 | u_axis |", "|---" * 10 + "|"]
     for e in details:
         start = e["start"].get("a3", "")
         if e["failure"]:
-            lines.append(f"| {e['choice']} | {e['level']} | none | {e['failure'][:60]} |||||| |")
+            lines.append(f"| {e['choice']} | {e['level']} | none | {e['failure'][:60]} |||||||")
             continue
         stroke = ""
         if e["stroke_order_matches"] is not None:
@@ -312,8 +313,9 @@ def markdown(details):
             stroke = ("yes" if e["stroke_order_matches"] else "no") + \
                 " (%+.1e, %+.1e)" % (s["rigid_dz_out"], s["rigid_dz_back"])
         paper = "" if e["u_z"] is None else "%.3f" % (e["u_z"] / PAPER_UZ)
+        runs = str(e["realizations"]) + (f" ({len(e['diverged'])} diverged)" if e["diverged"] else "")
         lines.append(" | ".join([
-            f"| {e['choice']}", str(e["level"]), start, pm(e["u_z"], e["se"], "%.2e"),
+            f"| {e['choice']}", str(e["level"]), start, runs, pm(e["u_z"], e["se"], "%.2e"),
             pm(e["ratio_to_baseline"], e["ratio_se"], "%.2f", "%.2f"), paper, stroke,
             pm(e["aspect_growth"], e["aspect_growth_se"], "%.2f", "%.2f"),
             pm(e["u_axis"], e["u_axis_se"], "%+.1e")]) + " |")

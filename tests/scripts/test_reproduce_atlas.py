@@ -45,14 +45,17 @@ def test_markdown_row_carries_every_feature_and_the_failures():
               "u_z": -6.9e-4, "se": 3e-5, "ratio_to_baseline": 2.5, "ratio_se": 0.1,
               "stroke_order_matches": False,
               "stroke": {"rigid_dz_out": 7e-4, "rigid_dz_back": -1.6e-4},
-              "aspect_growth": 0.9, "aspect_growth_se": 0.05, "u_axis": 2e-4, "u_axis_se": 4e-4}
+              "aspect_growth": 0.9, "aspect_growth_se": 0.05, "u_axis": 2e-4, "u_axis_se": 4e-4,
+              "realizations": 4, "diverged": []}
     unfinished = dict(scored, choice="every_node", u_z=None, se=None, ratio_to_baseline=None,
-                      stroke_order_matches=None, aspect_growth=None)
+                      stroke_order_matches=None, aspect_growth=None, realizations=0,
+                      diverged=["az0_a3/realization_0001: the sphere reached the membrane"])
     failed = dict(scored, choice="c_0.1_band_0.25", failure="no rest state: a1/a2 = 3: inverted")
     table = atlas.markdown([scored, unfinished, failed]).splitlines()
     assert len(table) == 5
     row = [c.strip() for c in table[2].strip("|").split("|")]
-    assert row == ["band_0.25", "2", "held", "-6.90e-04 +- 3.0e-05", "2.50 +- 0.10", "0.150",
+    assert row == ["band_0.25", "2", "held", "4", "-6.90e-04 +- 3.0e-05", "2.50 +- 0.10", "0.150",
                    "no (+7.0e-04, -1.6e-04)", "0.90 +- 0.05", "+2.0e-04 +- 4.0e-04"]
-    assert [c.strip() for c in table[3].strip("|").split("|")][3:7] == ["", "", "", ""]
+    assert [c.strip() for c in table[3].strip("|").split("|")][3:8] == ["0 (1 diverged)", "", "",
+                                                                        "", ""]
     assert "no rest state" in table[4]
