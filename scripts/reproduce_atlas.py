@@ -58,7 +58,10 @@ CHOICES = [
     ("band_0.1", 2, ["capsule.spring_band=0.1"]),
     ("band_0.15", 2, ["capsule.spring_band=0.15"]),
     ("displacement_band_0.15", 2, ["capsule.spring_law=displacement", "capsule.spring_band=0.15"]),
-    ("displacement_every_node", 2, ["capsule.spring_law=displacement", "capsule.spring_band=1.0"]),
+    # Its springs' own stiff mode (rate ~5e3) is past rk2's limit at dt = 5e-4; rkc keeps the dt,
+    # and with it the baseline's noise samples (K at step times).
+    ("displacement_every_node", 2, ["capsule.spring_law=displacement", "capsule.spring_band=1.0",
+                                    "time.integrator=rkc"]),
     ("skalak_c_0.1", 2, ["capsule.skalak_c=0.1"]),
     ("every_node", 2, ["capsule.spring_band=1.0"]),
     ("skalak_c_10", 2, ["capsule.skalak_c=10"]),
