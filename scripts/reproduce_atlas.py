@@ -273,7 +273,18 @@ def score(atlas, choices, failures):
     return rows, details
 
 
-def write_table(rows, details, table, window):
+def run_code_versions(folder):
+    """The capsflow versions that made the runs under folder (their summary.json)."""
+    versions = set()
+    for summary in folder.rglob("summary.json"):
+        try:
+            versions.add(json.loads(summary.read_text()).get("code_version"))
+        except (OSError, ValueError):
+            pass
+    return sorted(v for v in versions if v)
+
+
+def write_table(rows, details, table, window, run_versions):
     table = pathlib.Path(table)
     table.parent.mkdir(parents=True, exist_ok=True)
     fmt = lambda v: "" if v is None else (f"{v:.4g}" if isinstance(v, float) else str(v))  # noqa
@@ -288,7 +299,8 @@ def write_table(rows, details, table, window):
                           capture_output=True, text=True).stdout.strip()
     js = table.with_suffix(".json")
     tmp = js.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps({"code_version": code, "window": window, "choices": details},
+    tmp.write_text(json.dumps({"scored_by_code_version": code, "run_code_versions": run_versions,
+                               "window": window, "choices": details},
                               indent=1) + "\n")
     tmp.replace(js)
 
@@ -379,7 +391,7 @@ def main():
     order = [name for name, _, _ in CHOICES]
     scored.sort(key=lambda c: (c[1], c[0] != "baseline", order.index(c[0]) if c[0] in order else 0))
     rows, details = score(atlas, scored, failures)
-    write_table(rows, details, args.table, atlas.window)
+    write_table(rows, details, args.table, atlas.window, run_code_versions(atlas.out))
     if args.markdown:
         print(markdown(details))
     for r in rows:

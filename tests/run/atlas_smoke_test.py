@@ -28,6 +28,7 @@ with tempfile.TemporaryDirectory() as work:
     for key in ("u_z", "se", "aspect_growth", "u_axis"):
         float(rows[0][key])
     details = json.loads(table.with_suffix(".json").read_text())
+    assert len(details["run_code_versions"]) == 1, details["run_code_versions"]  # the build's
     entry = details["choices"][0]
     assert entry["realizations"] == 2 and entry["failure"] is None and entry["diverged"] == [], entry
     assert entry["start"] == {"a3": "held", "a4": "held"}, entry
