@@ -40,6 +40,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sample_mean import mean_and_error  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 
@@ -193,13 +196,13 @@ class Atlas:
 
     def velocities(self, ensemble, baseline):
         """Per-realisation velocity (3,) relative to the baseline run, by name, of the completed
-        realisations only (analyze also fits a run still going, over the part of the window it
-        has reached)."""
+        realisations only (analyze also fits a run still going or diverged, over the part of the
+        window it reached)."""
         cmd = [self.capsflow, "analyze", str(ensemble), "--baseline", str(baseline),
                "--window", f"{self.window[0]:g}:{self.window[1]:g}", "--json"]
         result = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
         return {r["directory"]: np.array(r["velocity"]) for r in result["realizations"]
-                if r.get("velocity") is not None and completed(ensemble / r["directory"])}
+                if r["status"] == "completed" and r.get("velocity") is not None}
 
 
 def stroke_order(run_dir):
@@ -234,10 +237,12 @@ def paired_ratio(numerator, denominator):
 
 
 def mean_se(values):
-    v = np.array(list(values))
+    """mean_and_error of a sample of numbers, or (None, None) below 2 values (a table's blank)."""
+    v = list(values)
     if len(v) < 2:
         return None, None
-    return float(v.mean()), float(v.std(ddof=1) / math.sqrt(len(v)))
+    mean, error = mean_and_error(v)
+    return float(mean), float(error)
 
 
 def score(atlas, choices, failures):
