@@ -18,10 +18,12 @@
 //   and x_floor against far + near floor; MembraneSelf's "step_floor_ms" is the lower bound of a
 //   whole RK2 step: two membrane self-interactions at their floor on these threads (the sphere's
 //   parts and the membrane forces not counted).
-// - IntegratorStepRk2 / IntegratorStepRkc: one RungeKutta::advance of the capsule on that state,
-//   rk2 at kStabilityMargin of its stability limit there (at most kAccurateDt), rkc at kAccurateDt
-//   with the stage count a run would choose; "s_per_unit_time" = step time / dt is the cost of
-//   simulated time to compare (docs/notes/rkc-integrator.md); rk2 is the baseline in the same run.
+// - IntegratorStepRk2 / IntegratorStepRkc (and ...Mixed, solver.precision = "mixed"): one
+//   RungeKutta::advance of the capsule on that state, rk2 at the level's default dt
+//   (io/level_resolution.hpp) or, where that is unstable on this state, at kStabilityMargin of its
+//   limit; rkc at kRkcDt with the stage count a run would choose. "s_per_unit_time" = step time /
+//   dt and "h_per_realisation" (t = 0..kRealisationTime) are the cost of simulated time to compare
+//   (docs/notes/rkc-integrator.md); rk2 is the baseline in the same run.
 // docs/performance.md explains the table and the command that regenerates it.
 #include <benchmark/benchmark.h>
 #include <hwy/targets.h>
@@ -32,6 +34,7 @@
 #include <string>
 
 #include "bench/fma_probe.hpp"
+#include "io/level_resolution.hpp"
 #include "io/simulation_config.hpp"
 #include "mesh/icosphere.hpp"
 #include "model/capsule_model.hpp"
@@ -104,19 +107,21 @@ void CapsuleStepMixed(benchmark::State& state) { CapsuleStep(state, "mixed"); }
 // (docs/notes/near-field-options.md).
 void CapsuleStepRatio075(benchmark::State& state) { CapsuleStep(state, "double", 0.75); }
 
-// The dt at which rkc matches rk2 at 1e-4 within rk2's own time-step error at level 4 under the
-// T = 0.3 sinusoidal forcing (docs/notes/rkc-integrator.md).
-constexpr double kAccurateDt = 1e-3;
+// The dt rkc keeps at every level: the accuracy table's dt of levels 1-4
+// (io/level_resolution.hpp), which rk2 cannot take at level 5.
+constexpr double kRkcDt = 5e-4;
+// The paper's realisation, t = 0..50.
+constexpr double kRealisationTime = 50.0;
 
-void IntegratorStep(benchmark::State& state, IntegratorType type) {
+void IntegratorStep(benchmark::State& state, IntegratorType type, const std::string& precision) {
   set_threads(state);
-  StepProblem p(static_cast<int>(state.range(0)), "double");
+  const int level = static_cast<int>(state.range(0));
+  StepProblem p(level, precision);
   TimeConfig time;
   time.integrator = type;
-  time.dt = kAccurateDt;
+  time.dt = type == IntegratorType::rkc ? kRkcDt : level_resolution(level)->dt;
   const TimeStepStability s = assess_time_step(p.model, p.b, p.y, time);
-  if (type == IntegratorType::rk2)
-    time.dt = std::min(kAccurateDt, kStabilityMargin * s.largest_stable_dt);
+  if (type == IntegratorType::rk2 && s.unstable()) time.dt = kStabilityMargin * s.largest_stable_dt;
   RungeKutta integrator(type, p.y.size());
   if (type == IntegratorType::rkc) integrator.set_stages(s.stages);
   const Derivative f = [&](const Eigen::VectorXd& y, const StageTime&, Eigen::VectorXd& dydt) {
@@ -133,11 +138,25 @@ void IntegratorStep(benchmark::State& state, IntegratorType type) {
   state.counters["stages"] = integrator.stages();
   state.counters["dt"] = time.dt;
   state.counters["stiffest_rate"] = s.stiffest_rate;
+  state.counters["steps_per_unit_time"] = 1.0 / time.dt;
   state.counters["s_per_unit_time"] = benchmark::Counter(
       time.dt, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["h_per_realisation"] = benchmark::Counter(
+      3600.0 * time.dt / kRealisationTime,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-void IntegratorStepRk2(benchmark::State& state) { IntegratorStep(state, IntegratorType::rk2); }
-void IntegratorStepRkc(benchmark::State& state) { IntegratorStep(state, IntegratorType::rkc); }
+void IntegratorStepRk2(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rk2, "double");
+}
+void IntegratorStepRkc(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rkc, "double");
+}
+void IntegratorStepRk2Mixed(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rk2, "mixed");
+}
+void IntegratorStepRkcMixed(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rkc, "mixed");
+}
 
 // The parts of one evaluate on the state of StepProblem (the sphere's own nodes and traction).
 struct Parts {
@@ -332,13 +351,15 @@ BENCHMARK(SphereMobility)->Apply(step_levels);
 BENCHMARK(SphereToMembrane)->Apply(step_levels);
 BENCHMARK(SphereToMembraneFlatSphere)->Apply(step_levels);
 BENCHMARK(OperatorApply)->Apply(apply_levels);
-// Single-threaded and timed in CPU time, so that the rk2 / rkc ratio holds on a shared machine.
 void integrator_levels(benchmark::internal::Benchmark* b) {
-  for (int level : {2, 3, 4, 5}) b->Args({level, 1});
-  b->ArgNames({"level", "threads"})->Unit(benchmark::kMillisecond);
+  for (int level : {2, 3, 4, 5})
+    for (int threads : {1, 0}) b->Args({level, threads});
+  b->ArgNames({"level", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 BENCHMARK(IntegratorStepRk2)->Apply(integrator_levels);
 BENCHMARK(IntegratorStepRkc)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRk2Mixed)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRkcMixed)->Apply(integrator_levels);
 
 }  // namespace
 }  // namespace capsflow
