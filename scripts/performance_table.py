@@ -26,6 +26,9 @@ def run_bench(build, levels, repetitions):
     flt = (f"^(IntegratorStep(Rk2|Rkc)(Mixed)?|MembraneSelf)/level:({pattern})/threads:0")
     cmd = [f"{build}/bench/capsule_step_bench", f"--benchmark_filter={flt}",
            "--benchmark_format=json", "--benchmark_min_time=0.2",
+           # Interleaved repetitions: a slow spell of a shared machine spreads over every row
+           # instead of falling on the first benchmarks.
+           "--benchmark_enable_random_interleaving=true",
            f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"]
     report = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
     version = subprocess.run([f"{build}/apps/capsflow", "--version"], capture_output=True,
