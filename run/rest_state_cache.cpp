@@ -13,6 +13,7 @@
 #include "base/code_version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
+#include "model/mesh_continuation.hpp"
 #include "model/rest_state.hpp"
 #include "run/capsule_from_config.hpp"
 #include "run/initial_state.hpp"
@@ -24,6 +25,14 @@ namespace fs = std::filesystem;
 
 // The settled start's solver settings, part of the cache key.
 constexpr RestStateOptions kSettledOptions{};
+// From this membrane level on, a generated membrane's rest state starts from the next coarser
+// level's (cached) one carried to this mesh (model/mesh_continuation.hpp), not from the twisted
+// reference shape: at level 5 L-BFGS from the reference stalls, from level 4's state it converges.
+constexpr int kContinuationLevel = 5;
+
+bool by_continuation(const SimulationConfig& config) {
+  return config.mesh.membrane_file.empty() && config.mesh.membrane_level >= kContinuationLevel;
+}
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;
@@ -99,6 +108,8 @@ std::string rest_state_inputs(const SimulationConfig& config) {
       << "mode = 'held'\ntwist_degrees = " << kSettledOptions.twist_degrees
       << "\ntolerance = " << kSettledOptions.tolerance
       << "\ngravity = " << (config.forcing.gravity ? "true" : "false") << "\n";
+  if (by_continuation(config))
+    key << "start = 'level " << config.mesh.membrane_level - 1 << " rest state, prolonged'\n";
   const std::string toml = to_toml(config);
   key << toml_section(toml, "mesh") << toml_section(toml, "capsule");
   if (!config.mesh.membrane_file.empty()) {
@@ -134,7 +145,20 @@ SettledState settled_state(const SimulationConfig& config, const CapsuleModel& m
                  file.c_str());
   RestState rest;
   try {
-    rest = held_rest_state(model, gravity_load(config), kSettledOptions);
+    if (by_continuation(config)) {
+      SimulationConfig coarse_config = config;
+      --coarse_config.mesh.membrane_level;
+      const CapsuleModel coarse(make_capsule_setup(coarse_config));
+      const SettledState start = settled_state(coarse_config, coarse, progress);
+      RestStateOptions options = kSettledOptions;
+      options.twist_degrees = 0.0;  // the coarse state carries its twist
+      rest = held_rest_state(model, gravity_load(config), options,
+                             prolong_state(coarse, start.y, model));
+    } else {
+      rest = held_rest_state(model, gravity_load(config), kSettledOptions);
+    }
+  } catch (const ConfigError&) {
+    throw;  // the coarse level's, already named
   } catch (const std::exception& e) {
     throw ConfigError("run.start = \"settled\": " + std::string(e.what()));
   }

@@ -7,6 +7,8 @@
 //           also reads; the digits are a 64-bit FNV-1a hash of rest_state_inputs(config)
 //   writes  to a temporary file renamed into place, so a reader sees a whole file or none; two
 //           jobs that compute the same state at once write the same content
+// From membrane level 5 on (generated meshes) the search starts from the level below's settled
+// state (itself cached) carried to the finer mesh (model/mesh_continuation.hpp).
 // A file is used only if it holds this capsule (the [mesh] and [capsule] keys equal, as
 // run.initial_state requires), so a hash collision cannot start a run from another capsule.
 #include <Eigen/Core>
