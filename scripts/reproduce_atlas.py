@@ -72,6 +72,10 @@ CHOICES = [
     ("zero_spontaneous_curvature", 2, ["capsule.spontaneous_curvature=zero"]),
     ("baseline", 3, []),
     ("skalak_c_0.1_band_0.25", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25"]),
+    # The same with rkc: under forcing the soft membrane's stiffest rate grows to rk2's limit at
+    # dt = 5e-4 (99 % of it when the first run's mesh collapsed); rkc keeps the dt and the noise.
+    ("skalak_c_0.1_band_0.25_rkc", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25",
+                                       "time.integrator=rkc"]),
 ]
 SPHERE_LEVEL = {1: 1, 2: 1, 3: 2, 4: 2}
 SCORED_LEVEL = 2  # stroke order and aspect growth at this level and below; finer: u_z only
