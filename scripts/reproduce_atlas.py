@@ -71,6 +71,10 @@ CHOICES = [
     ("springs_soft_4x", 2, ["capsule.spring_ratio=25"]),
     ("zero_spontaneous_curvature", 2, ["capsule.spontaneous_curvature=zero"]),
     ("baseline", 3, []),
+    # The three largest of (i) at level 2, at level 3.
+    ("band_0.25", 3, ["capsule.spring_band=0.25"]),
+    ("skalak_c_0.1", 3, ["capsule.skalak_c=0.1"]),
+    ("displacement_band_0.15", 3, ["capsule.spring_law=displacement", "capsule.spring_band=0.15"]),
     ("skalak_c_0.1_band_0.25", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25"]),
     # The same with rkc: under forcing the soft membrane's stiffest rate grows to rk2's limit at
     # dt = 5e-4 (99 % of it when the first run's mesh collapsed); rkc keeps the dt and the noise.
