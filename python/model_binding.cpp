@@ -12,6 +12,7 @@
 #include "forcing/correlated_noise.hpp"
 #include "io/simulation_config.hpp"
 #include "model/capsule_model.hpp"
+#include "model/mesh_continuation.hpp"
 #include "model/rest_state.hpp"
 #include "python/bindings.hpp"
 #include "python/model_objects.hpp"
@@ -270,6 +271,16 @@ U = membrane (in-plane + bending) + springs - V0 b.x_r + b.int_V x dV, whose min
 volume V0 are the capsule's rest states (model/capsule_model.hpp). gradient: dict with "nodes"
 (3, N) = dU/dx, "sphere_centre" (3,) = dU/dx_r and "sphere_rotation" (3,) = dU/dphi for a rotation
 phi of the sphere about its centre, q -> exp(phi) q (minus the springs' torque).)doc")
+      .def(
+          "prolonged_state",
+          [](const Model& w, const py::object& y, const Model& fine) {
+            return to_numpy(prolong_state(w.model, w.state_from(y), fine.model));
+          },
+          py::arg("y"), py::arg("fine"),
+          R"doc(The state y of this capsule carried to `fine`, the same capsule one membrane level finer
+(model/mesh_continuation.hpp: coarse nodes kept, new nodes on their parent edges' midpoints, the
+membrane scaled about its volume centre to fine's V0, the sphere carried). ValueError when fine's
+mesh is not this one refined once.)doc")
       .def(
           "held_rest_state",
           [](Model& w, const py::object& b, double tolerance, double twist_degrees) {

@@ -76,8 +76,8 @@ CHOICES = [
     ("skalak_c_0.1", 3, ["capsule.skalak_c=0.1"]),
     ("displacement_band_0.15", 3, ["capsule.spring_law=displacement", "capsule.spring_band=0.15"]),
     ("skalak_c_0.1_band_0.25", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25"]),
-    # The same with rkc: under forcing the soft membrane's stiffest rate grows to rk2's limit at
-    # dt = 5e-4 (99 % of it when the first run's mesh collapsed); rkc keeps the dt and the noise.
+    # The same with rkc (the dt and the noise kept): its rk2 runs' meshes collapsed with the
+    # stiffest rate at 99 % of rk2's limit; with rkc they collapse too, so it is not the time step.
     ("skalak_c_0.1_band_0.25_rkc", 3, ["capsule.skalak_c=0.1", "capsule.spring_band=0.25",
                                        "time.integrator=rkc"]),
 ]

@@ -1,6 +1,7 @@
 """scripts/compare_integrators.py on synthetic trajectories: rows are matched at multiples of
 0.01 whatever each run's sampling, a known offset of the volume centre and of the Taylor
 deformation comes back, and the per-period sinking error is relative to the reference's."""
+import argparse
 import pathlib
 import sys
 
@@ -38,5 +39,7 @@ def test_runs_without_shared_rows_are_refused():
 
 def test_run_arguments_name_integrator_and_dt():
     assert ci.parse_run("rkc:5e-4") == ("rkc", 5e-4)
-    with pytest.raises(Exception):
+    with pytest.raises(argparse.ArgumentTypeError, match="rk2, rk4 or rkc"):
         ci.parse_run("euler:1e-3")
+    with pytest.raises(argparse.ArgumentTypeError):
+        ci.parse_run("rkc")
