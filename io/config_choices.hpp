@@ -21,6 +21,7 @@ enum class SolverPrecision { double_precision, mixed };         // solver.precis
 enum class SphereGeometry { curved, flat };                     // solver.sphere_geometry
 enum class ForceDensity { lumped, consistent };                 // solver.force_density
 enum class RunStart { settled, reference };                     // run.start
+enum class MembraneMesh { icosphere, isotropic };               // mesh.membrane_mesh
 
 template <class E>
 struct Choice {
@@ -65,6 +66,8 @@ CAPSFLOW_CHOICES(SphereGeometry, {SphereGeometry::curved, "curved"}, {SphereGeom
 CAPSFLOW_CHOICES(ForceDensity, {ForceDensity::lumped, "lumped"},
                  {ForceDensity::consistent, "consistent"})
 CAPSFLOW_CHOICES(RunStart, {RunStart::settled, "settled"}, {RunStart::reference, "reference"})
+CAPSFLOW_CHOICES(MembraneMesh, {MembraneMesh::icosphere, "icosphere"},
+                 {MembraneMesh::isotropic, "isotropic"})
 #undef CAPSFLOW_CHOICES
 
 // "\"a\", \"b\", \"c\"": the choices as messages and the reference list them.

@@ -19,7 +19,8 @@ namespace capsflow {
 struct MeshConfig {
   int membrane_level = 3;
   int sphere_level = 2;
-  std::string membrane_file;  // "": the prolate spheroid
+  MembraneMesh membrane_mesh = MembraneMesh::icosphere;  // mesh/isotropic_spheroid.hpp
+  std::string membrane_file;                             // "": the prolate spheroid
   bool operator==(const MeshConfig&) const = default;
 };
 

@@ -1,6 +1,8 @@
 add_library(capsflow_mesh
   axis.cpp
   icosphere.cpp
+  isotropic_spheroid.cpp
+  delaunay_flips.cpp
   geometry.cpp
   mesh_quality.cpp
   topology.cpp

@@ -5,6 +5,7 @@
 #include "membrane/dual_areas.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/isotropic_spheroid.hpp"
 #include "mesh/mesh_io.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/point_surface_distance.hpp"
@@ -179,6 +180,17 @@ rigid sphere; level 4: 5,120/2,562, the paper's membrane).)doc");
       R"doc(Prolate spheroid with semi-axes (a1, a2, a2), a1/a2 = aspect >= 1, a1 along `axis`
 ("x", "y" or "z"), scaled to unit characteristic length (a1 a2^2)^(1/3) = 1
 (docs/model.md §1).)doc");
+  m.def(
+      "isotropic_prolate_spheroid",
+      [](int level, double aspect, const std::string& axis) {
+        check_level(level, 7);
+        if (!(aspect >= 1.0)) throw py::value_error("aspect must be >= 1");
+        return isotropic_prolate_spheroid(level, aspect, parse_axis(axis));
+      },
+      py::arg("level"), py::arg("aspect"), py::arg("axis") = "z",
+      R"doc(The same spheroid meshed with near-equilateral triangles of one size, about as many
+nodes as the icosphere of the level (mesh/isotropic_spheroid.hpp; the mesh.membrane_mesh =
+"isotropic" of a run).)doc");
   m.def(
       "spheroid_axes",
       [](double aspect) {

@@ -8,6 +8,7 @@
 #include "membrane/tether_layout.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/isotropic_spheroid.hpp"
 #include "mesh/mesh_io.hpp"
 
 namespace capsflow {
@@ -61,7 +62,10 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
   const CapsuleConfig& c = config.capsule;
   CapsuleSetup setup;
   if (config.mesh.membrane_file.empty()) {
-    setup.reference_membrane = prolate_spheroid(config.mesh.membrane_level, c.aspect_ratio, c.axis);
+    const int level = config.mesh.membrane_level;
+    setup.reference_membrane = config.mesh.membrane_mesh == MembraneMesh::isotropic
+                                   ? isotropic_prolate_spheroid(level, c.aspect_ratio, c.axis)
+                                   : prolate_spheroid(level, c.aspect_ratio, c.axis);
     setup.major_semi_axis = spheroid_axes(c.aspect_ratio).major;
   } else {
     setup.reference_membrane = read_mesh(config.mesh.membrane_file);

@@ -31,7 +31,9 @@ constexpr RestStateOptions kSettledOptions{};
 constexpr int kContinuationLevel = 5;
 
 bool by_continuation(const SimulationConfig& config) {
-  return config.mesh.membrane_file.empty() && config.mesh.membrane_level >= kContinuationLevel;
+  return config.mesh.membrane_file.empty() &&
+         config.mesh.membrane_mesh == MembraneMesh::icosphere &&
+         config.mesh.membrane_level >= kContinuationLevel;
 }
 
 std::uint64_t fnv1a(const std::string& text) {

@@ -122,17 +122,17 @@ TEST(SimulationConfig, EveryChoiceKeyListsItsChoices) {
     expect_error("[" + std::string(f.section) + "]\n" + std::string(f.key) + " = \"bogus\"\n",
                  {f.name().c_str(), ("must be one of " + f.allowed).c_str(), "\"bogus\""});
   }
-  EXPECT_EQ(choice_keys, 15);  // axis, law, spontaneous_curvature, spring_band_edge, spring_law,
-                               // spring_anchor, spring_region, spring_weight, forcing.type,
-                               // flow.type, integrator, precision, sphere_geometry, force_density,
-                               // run.start
+  EXPECT_EQ(choice_keys, 16);  // membrane_mesh, axis, law, spontaneous_curvature,
+                               // spring_band_edge, spring_law, spring_anchor, spring_region,
+                               // spring_weight, forcing.type, flow.type, integrator, precision,
+                               // sphere_geometry, force_density, run.start
 }
 
 // A configuration with every key away from its default survives to_toml -> parse, so the schema
 // reads and writes every member (operator== compares every member, schema or not).
 TEST(SimulationConfig, EveryFieldRoundTrips) {
   SimulationConfig c;
-  c.mesh = {2, 1, "shape.off"};
+  c.mesh = {2, 1, MembraneMesh::isotropic, "shape.off"};
   c.capsule.aspect_ratio = 2.5;
   c.capsule.axis = Axis::y;
   c.capsule.bond_number = 0.5;
@@ -162,7 +162,7 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
               ForceDensity::consistent};
   c.run = {42, 3, "settled.h5", RunStart::reference};
   // One name per member: a member added to a struct without a test (and schema) change fails here.
-  [[maybe_unused]] const auto& [m1, m2, m3] = c.mesh;
+  [[maybe_unused]] const auto& [m1, m2, m3, m4] = c.mesh;
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
                                 c16, c17, c18, c19] = c.capsule;
   [[maybe_unused]] const auto& [f1, f2, f3, f4, f5] = c.forcing;
@@ -171,7 +171,7 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   [[maybe_unused]] const auto& [o1, o2, o3, o4, o5, o6] = c.output;
   [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7] = c.solver;
   [[maybe_unused]] const auto& [r1, r2, r3, r4] = c.run;
-  EXPECT_EQ(config_schema().size(), 3u + 19 + 5 + 2 + 4 + 6 + 7 + 4);
+  EXPECT_EQ(config_schema().size(), 4u + 19 + 5 + 2 + 4 + 6 + 7 + 4);
 
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back, c);

@@ -8,6 +8,7 @@
 
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/isotropic_spheroid.hpp"
 #include "tests/support/convergence.hpp"
 
 namespace capsflow {
@@ -55,6 +56,27 @@ TEST(GeometryConvergence, SpheroidAreaAndVolumeAreSecondOrderTaylorParameterExac
   // The icosphere's second moment is exactly isotropic (icosahedral symmetry), and stretching
   // maps it to diag(a1^2, a2^2, a2^2) times the same factor: D is exact up to round-off.
   for (double err : taylor_err) EXPECT_LT(err, 1e-12);
+}
+
+TEST(GeometryConvergence, IsotropicSpheroidAreaAndVolumeAreSecondOrderInTheNodeSpacing) {
+  // The isotropic mesh's node count grows by about, not exactly, 4 per level, so the order is
+  // taken against its spacing h ~ N^(-1/2).
+  const SpheroidAxes axes = spheroid_axes(3.0);
+  std::vector<double> area_err, volume_err, spacing;
+  for (int level = 2; level <= 5; ++level) {
+    const SurfaceMesh mesh = isotropic_prolate_spheroid(level, 3.0, Axis::x);
+    area_err.push_back(std::abs(surface_area(mesh) / prolate_area(axes.major, axes.minor) - 1.0));
+    volume_err.push_back(std::abs(enclosed_volume(mesh) / (4 * kPi / 3) - 1.0));
+    spacing.push_back(1.0 / std::sqrt(static_cast<double>(mesh.node_count())));
+  }
+  for (std::size_t k = 0; k + 1 < spacing.size(); ++k) {
+    const double log_h = std::log(spacing[k] / spacing[k + 1]);
+    for (const auto* err : {&area_err, &volume_err}) {
+      const double order = std::log((*err)[k] / (*err)[k + 1]) / log_h;
+      EXPECT_GT(order, 1.85) << k;
+      EXPECT_LT(order, 2.15) << k;
+    }
+  }
 }
 
 TEST(Geometry, VolumeCentreAndSecondMomentOfShiftedSphere) {

@@ -13,6 +13,7 @@
 
 #include "mesh/geometry.hpp"
 #include "mesh/icosphere.hpp"
+#include "mesh/isotropic_spheroid.hpp"
 #include "tests/support/convergence.hpp"
 
 namespace capsflow {
@@ -125,6 +126,20 @@ TEST(RigidBody, ProlateSpheroidDragMatchesOberbeckChwangWu) {
   EXPECT_NEAR(torque / exact.axial_torque, 1.0, 1e-2);
   EXPECT_NEAR(transverse_torque / exact.transverse_torque, 1.0, 1e-2);
   EXPECT_GT(transverse, axial);  // a prolate body falls fastest along its axis
+}
+
+TEST(RigidBody, IsotropicSpheroidMeshDragMatchesOberbeckChwangWu) {
+  // The same spheroid on the isotropic mesh of level 3 (648 nodes): measured errors 1.00e-3
+  // (axial) and 1.22e-3 (transverse), 1.5e-4 and 2.0e-4 at level 4 (2,544 nodes; the stretched
+  // icosphere's 7.8e-5 and 7.6e-5): its tips, where the curvature is, get no smaller elements.
+  // The stretched mesh's tolerance, 2e-3.
+  const SpheroidAxes axes = spheroid_axes(3.0);
+  const SpheroidDrag exact = spheroid_drag(axes.major, axes.minor);
+  const SurfaceMesh mesh = isotropic_prolate_spheroid(3, 3.0, Axis::z);
+  const RigidBody body(mesh, volume_centre(mesh));
+  const Matrix6d& r = body.resistance_matrix();
+  EXPECT_NEAR(r(2, 2) / exact.axial, 1.0, 2e-3);
+  EXPECT_NEAR(0.5 * (r(0, 0) + r(1, 1)) / exact.transverse, 1.0, 2e-3);
 }
 
 TEST(RigidBody, MobilityInvertsResistanceWithBackgroundFlow) {
