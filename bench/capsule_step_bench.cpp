@@ -3,7 +3,8 @@
 // 2:
 // - CapsuleStepDouble / CapsuleStepMixed: two CapsuleModel::evaluate calls, at y and at y + dt k1
 //   (the two stages), with solver.precision = "double" / "mixed"; CapsuleStepRatio075: double with
-//   solver.subdivision_ratio = 0.75;
+//   solver.subdivision_ratio = 0.75; CapsuleStepIsotropic[Mixed]: on mesh.membrane_mesh =
+//   "isotropic";
 // - the parts of one evaluate on the same state: MembraneForces (in-plane + bending + tethers),
 //   MembraneFarField (the point-Stokeslet sum over the membrane nodes alone), MembraneSelf
 //   (apply_self: far + near field), MembraneToSphere and SphereToMembrane (apply_to_points),
@@ -22,6 +23,8 @@
 //   RungeKutta::advance of the capsule on that state, rk2 at the level's default dt
 //   (io/level_resolution.hpp) or, where that is unstable on this state, at kStabilityMargin of its
 //   limit; rkc at kRkcDt with the stage count a run would choose (...LongDt: at kRkcLongDt).
+//   ...Isotropic: on mesh.membrane_mesh = "isotropic", rk2 and rkc both at kRkcDt (rk2 at
+//   kStabilityMargin of its limit where that is unstable).
 //   "s_per_unit_time" = step time / dt and "h_per_realisation" (t = 0..kRealisationTime) are the
 //   cost of simulated time to compare (docs/notes/rkc-integrator.md); rk2 is the baseline in the
 //   same run.
@@ -49,9 +52,10 @@ namespace {
 
 constexpr double kDt = 1e-4;
 
-SimulationConfig config_at(int level, const std::string& precision,
-                           double subdivision_ratio = 1.0) {
+SimulationConfig config_at(int level, const std::string& precision, double subdivision_ratio = 1.0,
+                           const std::string& membrane_mesh = "icosphere") {
   std::string text = "[mesh]\nmembrane_level = " + std::to_string(level) + "\nsphere_level = 2\n";
+  text += "membrane_mesh = \"" + membrane_mesh + "\"\n";
   text += "[solver]\nprecision = \"" + precision + "\"\n";
   text += "subdivision_ratio = " + std::to_string(subdivision_ratio) + "\n";
   return parse_simulation_config(text);
@@ -63,8 +67,9 @@ struct StepProblem {
   Eigen::VectorXd y, k1, k2, y2;
   Eigen::Vector3d b{3.0, -2.0, 10.0};
 
-  StepProblem(int level, const std::string& precision, double subdivision_ratio = 1.0)
-      : model(make_capsule_setup(config_at(level, precision, subdivision_ratio))) {
+  StepProblem(int level, const std::string& precision, double subdivision_ratio = 1.0,
+              const std::string& membrane_mesh = "icosphere")
+      : model(make_capsule_setup(config_at(level, precision, subdivision_ratio, membrane_mesh))) {
     y = model.initial_state();
     auto x = model.layout().membrane(y);
     for (Eigen::Index i = 0; i < x.cols(); ++i)
@@ -89,9 +94,9 @@ void set_threads(benchmark::State& state) {
 }
 
 void CapsuleStep(benchmark::State& state, const std::string& precision,
-                 double subdivision_ratio = 1.0) {
+                 double subdivision_ratio = 1.0, const std::string& membrane_mesh = "icosphere") {
   set_threads(state);
-  StepProblem p(static_cast<int>(state.range(0)), precision, subdivision_ratio);
+  StepProblem p(static_cast<int>(state.range(0)), precision, subdivision_ratio, membrane_mesh);
   p.step();  // warm-up: buffers sized once
   for (auto _ : state) {
     p.step();
@@ -107,6 +112,13 @@ void CapsuleStepMixed(benchmark::State& state) { CapsuleStep(state, "mixed"); }
 // solver.subdivision_ratio = 0.75, the coarser near-field subdivision
 // (docs/notes/near-field-options.md).
 void CapsuleStepRatio075(benchmark::State& state) { CapsuleStep(state, "double", 0.75); }
+// mesh.membrane_mesh = "isotropic": about the same nodes, near-equilateral triangles.
+void CapsuleStepIsotropic(benchmark::State& state) {
+  CapsuleStep(state, "double", 1.0, "isotropic");
+}
+void CapsuleStepIsotropicMixed(benchmark::State& state) {
+  CapsuleStep(state, "mixed", 1.0, "isotropic");
+}
 
 // The dt rkc keeps at every level: the accuracy table's dt of levels 1-4
 // (io/level_resolution.hpp), which rk2 cannot take at level 5.
@@ -118,13 +130,16 @@ constexpr double kRkcLongDt = 1e-3;
 constexpr double kRealisationTime = 50.0;
 
 void IntegratorStep(benchmark::State& state, IntegratorType type, const std::string& precision,
-                    double rkc_dt = kRkcDt) {
+                    double rkc_dt = kRkcDt, const std::string& membrane_mesh = "icosphere") {
   set_threads(state);
   const int level = static_cast<int>(state.range(0));
-  StepProblem p(level, precision);
+  StepProblem p(level, precision, 1.0, membrane_mesh);
   TimeConfig time;
   time.integrator = type;
-  time.dt = type == IntegratorType::rkc ? rkc_dt : level_resolution(level)->dt;
+  // On the isotropic mesh rk2 tries the accuracy dt of levels 1-4 at every level: level 5's 1e-4
+  // is the icosphere's stability limit, not its own.
+  const double rk2_dt = membrane_mesh == "isotropic" ? kRkcDt : level_resolution(level)->dt;
+  time.dt = type == IntegratorType::rkc ? rkc_dt : rk2_dt;
   const TimeStepStability s = assess_time_step(p.model, p.b, p.y, time);
   if (type == IntegratorType::rk2 && s.unstable()) time.dt = kStabilityMargin * s.largest_stable_dt;
   RungeKutta integrator(type, p.y.size());
@@ -167,6 +182,18 @@ void IntegratorStepRkcLongDt(benchmark::State& state) {
 }
 void IntegratorStepRkcLongDtMixed(benchmark::State& state) {
   IntegratorStep(state, IntegratorType::rkc, "mixed", kRkcLongDt);
+}
+void IntegratorStepRk2Isotropic(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rk2, "double", kRkcDt, "isotropic");
+}
+void IntegratorStepRk2IsotropicMixed(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rk2, "mixed", kRkcDt, "isotropic");
+}
+void IntegratorStepRkcIsotropic(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rkc, "double", kRkcDt, "isotropic");
+}
+void IntegratorStepRkcIsotropicMixed(benchmark::State& state) {
+  IntegratorStep(state, IntegratorType::rkc, "mixed", kRkcDt, "isotropic");
 }
 
 // The parts of one evaluate on the state of StepProblem (the sphere's own nodes and traction).
@@ -354,6 +381,8 @@ BENCHMARK(FmaPeakAvx2)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(CapsuleStepDouble)->Apply(step_levels);
 BENCHMARK(CapsuleStepMixed)->Apply(step_levels);
 BENCHMARK(CapsuleStepRatio075)->Apply(step_levels);
+BENCHMARK(CapsuleStepIsotropic)->Apply(step_levels);
+BENCHMARK(CapsuleStepIsotropicMixed)->Apply(step_levels);
 BENCHMARK(MembraneForces)->Apply(step_levels);
 BENCHMARK(MembraneFarField)->Apply(step_levels);
 BENCHMARK(MembraneSelf)->Apply(step_levels);
@@ -373,6 +402,10 @@ BENCHMARK(IntegratorStepRk2Mixed)->Apply(integrator_levels);
 BENCHMARK(IntegratorStepRkcMixed)->Apply(integrator_levels);
 BENCHMARK(IntegratorStepRkcLongDt)->Apply(integrator_levels);
 BENCHMARK(IntegratorStepRkcLongDtMixed)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRk2Isotropic)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRk2IsotropicMixed)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRkcIsotropic)->Apply(integrator_levels);
+BENCHMARK(IntegratorStepRkcIsotropicMixed)->Apply(integrator_levels);
 
 }  // namespace
 }  // namespace capsflow
