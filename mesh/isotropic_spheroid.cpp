@@ -32,20 +32,35 @@ std::vector<double> arc_table(const Profile& p) {
   return arc;
 }
 
-// Polar angles of `rings` + 1 points at equal arc length from pole to pole.
-std::vector<double> equal_arc_angles(const std::vector<double>& arc, int rings) {
-  const double dt = kPi / kArcTableIntervals;
-  std::vector<double> angles(rings + 1);
-  for (int k = 0; k <= rings; ++k) {
-    const double target = arc.back() * k / rings;
-    const auto it = std::lower_bound(arc.begin(), arc.end(), target);
-    const int i = std::clamp(static_cast<int>(it - arc.begin()), 1, kArcTableIntervals);
-    const double w = (target - arc[i - 1]) / (arc[i] - arc[i - 1]);
-    angles[k] = (i - 1 + w) * dt;
+// The polar angle at arc length s from the pole t = 0 (linear in the table).
+double polar_angle_at(const std::vector<double>& arc, double s) {
+  const auto it = std::lower_bound(arc.begin(), arc.end(), s);
+  const int i = std::clamp(static_cast<int>(it - arc.begin()), 1, kArcTableIntervals);
+  const double w = std::clamp((s - arc[i - 1]) / (arc[i] - arc[i - 1]), 0.0, 1.0);
+  return (i - 1 + w) * kPi / kArcTableIntervals;
+}
+
+// Arc lengths of the rings between the poles, about `spacing` apart. With 0 < gap < 1 the circles
+// at axial coordinate +-gap a1 (arc length s_gap from either pole) lie midway between two rings.
+std::vector<double> ring_arcs(const std::vector<double>& arc, double spacing, double gap) {
+  const double total = arc.back();
+  std::vector<double> s;
+  if (!(gap > 0.0 && gap < 1.0)) {
+    const int intervals = std::max(2, static_cast<int>(std::lround(total / spacing)));
+    for (int k = 1; k < intervals; ++k) s.push_back(total * k / intervals);
+    return s;
   }
-  angles.front() = 0.0;
-  angles.back() = kPi;
-  return angles;
+  const double x = std::acos(gap) / kPi * kArcTableIntervals;  // table position of the gap
+  const int i = std::min(static_cast<int>(x), kArcTableIntervals - 1);
+  const double s_gap = arc[i] + (x - i) * (arc[i + 1] - arc[i]);
+  const int cap = std::max(1, static_cast<int>(std::lround(s_gap / spacing - 0.5)));
+  const double cap_spacing = s_gap / (cap + 0.5);
+  const double middle = total - 2.0 * s_gap;
+  const int inner = std::max(1, static_cast<int>(std::lround(middle / spacing)));
+  for (int j = 1; j <= cap; ++j) s.push_back(j * cap_spacing);
+  for (int j = 0; j < inner; ++j) s.push_back(s_gap + (j + 0.5) * middle / inner);
+  for (int j = cap; j >= 1; --j) s.push_back(total - j * cap_spacing);
+  return s;
 }
 
 double spheroid_area(const Profile& p) {
@@ -81,7 +96,7 @@ void join_rings(const Ring& a, const Ring& b, std::vector<Eigen::Vector3i>& tria
 
 }  // namespace
 
-SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis) {
+SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis, double ring_gap) {
   if (level < 0 || level > 8)
     throw std::invalid_argument("isotropic_prolate_spheroid: level must be in [0, 8], got " +
                                 std::to_string(level));
@@ -93,17 +108,16 @@ SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis) {
   const double target_nodes = 10.0 * std::pow(4.0, level) + 2.0;
   const double h = std::sqrt(2.0 * spheroid_area(profile) / (std::sqrt(3.0) * target_nodes));
   const std::vector<double> arc = arc_table(profile);
-  const int rings =
-      std::max(2, static_cast<int>(std::lround(arc.back() / (h * std::sqrt(3.0) / 2.0))));
-  const std::vector<double> polar = equal_arc_angles(arc, rings);
+  const std::vector<double> rings = ring_arcs(arc, h * std::sqrt(3.0) / 2.0, ring_gap);
 
   std::vector<Vec3> points;  // (axial, r cos phi, r sin phi)
   std::vector<Ring> layout;
   points.emplace_back(profile.major, 0.0, 0.0);
   layout.push_back({0, 1, 0.0});
-  for (int k = 1; k < rings; ++k) {
-    const double r = profile.minor * std::sin(polar[k]);
-    const double z = profile.major * std::cos(polar[k]);
+  for (std::size_t k = 1; k <= rings.size(); ++k) {
+    const double t = polar_angle_at(arc, rings[k - 1]);
+    const double r = profile.minor * std::sin(t);
+    const double z = profile.major * std::cos(t);
     const int count = std::max(3, static_cast<int>(std::lround(2.0 * kPi * r / h)));
     const Ring ring{static_cast<int>(points.size()), count, k % 2 == 1 ? 0.5 : 0.0};
     for (int i = 0; i < count; ++i) {

@@ -13,7 +13,11 @@
 
 namespace capsflow {
 
-// level >= 0, aspect = a1 / a2 >= 1; throws std::invalid_argument outside.
-SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis);
+// level in [0, 8], aspect = a1 / a2 >= 1; throws std::invalid_argument outside. With
+// 0 < ring_gap < 1 the circles at axial coordinate +-ring_gap a1 fall midway between two rings, the
+// spacing adjusted on either side: the spring band's edge, so that the barycentric nodal areas of
+// the nodes with |xi| <= ring_gap a1 cover the band to O(h^2) instead of O(h) for an edge at an
+// arbitrary place between rings (membrane/tether_layout.hpp).
+SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis, double ring_gap = 0.0);
 
 }  // namespace capsflow

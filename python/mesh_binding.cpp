@@ -182,15 +182,16 @@ rigid sphere; level 4: 5,120/2,562, the paper's membrane).)doc");
 (docs/model.md §1).)doc");
   m.def(
       "isotropic_prolate_spheroid",
-      [](int level, double aspect, const std::string& axis) {
+      [](int level, double aspect, const std::string& axis, double ring_gap) {
         check_level(level, 7);
         if (!(aspect >= 1.0)) throw py::value_error("aspect must be >= 1");
-        return isotropic_prolate_spheroid(level, aspect, parse_axis(axis));
+        return isotropic_prolate_spheroid(level, aspect, parse_axis(axis), ring_gap);
       },
-      py::arg("level"), py::arg("aspect"), py::arg("axis") = "z",
+      py::arg("level"), py::arg("aspect"), py::arg("axis") = "z", py::arg("ring_gap") = 0.0,
       R"doc(The same spheroid meshed with near-equilateral triangles of one size, about as many
 nodes as the icosphere of the level (mesh/isotropic_spheroid.hpp; the mesh.membrane_mesh =
-"isotropic" of a run).)doc");
+"isotropic" of a run). With 0 < ring_gap < 1 the circles |xi| = ring_gap a1 fall midway between
+two rings (a run passes its capsule.spring_band).)doc");
   m.def(
       "spheroid_axes",
       [](double aspect) {

@@ -63,9 +63,13 @@ CapsuleSetup make_capsule_setup(const SimulationConfig& config) {
   CapsuleSetup setup;
   if (config.mesh.membrane_file.empty()) {
     const int level = config.mesh.membrane_level;
-    setup.reference_membrane = config.mesh.membrane_mesh == MembraneMesh::isotropic
-                                   ? isotropic_prolate_spheroid(level, c.aspect_ratio, c.axis)
-                                   : prolate_spheroid(level, c.aspect_ratio, c.axis);
+    // The isotropic mesh puts the spring band's edge between two rings.
+    const double band_edge =
+        c.sphere && c.spring_region == TetherRegion::band ? c.spring_band : 0.0;
+    setup.reference_membrane =
+        config.mesh.membrane_mesh == MembraneMesh::isotropic
+            ? isotropic_prolate_spheroid(level, c.aspect_ratio, c.axis, band_edge)
+            : prolate_spheroid(level, c.aspect_ratio, c.axis);
     setup.major_semi_axis = spheroid_axes(c.aspect_ratio).major;
   } else {
     setup.reference_membrane = read_mesh(config.mesh.membrane_file);
