@@ -14,6 +14,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config_error.hpp"
 #include "model/mesh_continuation.hpp"
+#include "model/mesh_transfer.hpp"
 #include "model/rest_state.hpp"
 #include "run/capsule_from_config.hpp"
 #include "run/initial_state.hpp"
@@ -26,14 +27,13 @@ namespace fs = std::filesystem;
 // The settled start's solver settings, part of the cache key.
 constexpr RestStateOptions kSettledOptions{};
 // From this membrane level on, a generated membrane's rest state starts from the next coarser
-// level's (cached) one carried to this mesh (model/mesh_continuation.hpp), not from the twisted
-// reference shape: at level 5 L-BFGS from the reference stalls, from level 4's state it converges.
+// level's (cached) one carried to this mesh (model/mesh_continuation.hpp for the nested icosphere
+// levels, model/mesh_transfer.hpp for the isotropic ones), not from the twisted reference shape: at
+// level 5 L-BFGS from the reference stalls on either mesh, from level 4's state it converges.
 constexpr int kContinuationLevel = 5;
 
 bool by_continuation(const SimulationConfig& config) {
-  return config.mesh.membrane_file.empty() &&
-         config.mesh.membrane_mesh == MembraneMesh::icosphere &&
-         config.mesh.membrane_level >= kContinuationLevel;
+  return config.mesh.membrane_file.empty() && config.mesh.membrane_level >= kContinuationLevel;
 }
 
 std::uint64_t fnv1a(const std::string& text) {
@@ -111,7 +111,9 @@ std::string rest_state_inputs(const SimulationConfig& config) {
       << "\ntolerance = " << kSettledOptions.tolerance
       << "\ngravity = " << (config.forcing.gravity ? "true" : "false") << "\n";
   if (by_continuation(config))
-    key << "start = 'level " << config.mesh.membrane_level - 1 << " rest state, prolonged'\n";
+    key << "start = 'level " << config.mesh.membrane_level - 1 << " rest state, "
+        << (config.mesh.membrane_mesh == MembraneMesh::icosphere ? "prolonged" : "transferred")
+        << "'\n";
   const std::string toml = to_toml(config);
   key << toml_section(toml, "mesh") << toml_section(toml, "capsule");
   if (!config.mesh.membrane_file.empty()) {
@@ -154,8 +156,10 @@ SettledState settled_state(const SimulationConfig& config, const CapsuleModel& m
       const SettledState start = settled_state(coarse_config, coarse, progress);
       RestStateOptions options = kSettledOptions;
       options.twist_degrees = 0.0;  // the coarse state carries its twist
-      rest = held_rest_state(model, gravity_load(config), options,
-                             prolong_state(coarse, start.y, model));
+      const Eigen::VectorXd carried = config.mesh.membrane_mesh == MembraneMesh::icosphere
+                                          ? prolong_state(coarse, start.y, model)
+                                          : transfer_state(coarse, start.y, model);
+      rest = held_rest_state(model, gravity_load(config), options, carried);
     } else {
       rest = held_rest_state(model, gravity_load(config), kSettledOptions);
     }
