@@ -35,6 +35,11 @@ Eigen::VectorXd prolong_state(const CapsuleModel& coarse, const Eigen::VectorXd&
       const int a = coarse_triangles(c, k), b = coarse_triangles((c + 1) % 3, k);
       surface.nodes.col(fine_triangles(1, 4 * k + c)) = 0.5 * (x.col(a) + x.col(b));
     }
+  return carried_state(surface, y, fine);
+}
+
+Eigen::VectorXd carried_state(const SurfaceMesh& surface, const Eigen::VectorXd& y,
+                              const CapsuleModel& fine) {
   const Vec3 centre = volume_centre(surface);
   const double scale = std::cbrt(fine.reference_volume() / enclosed_volume(surface));
   Eigen::VectorXd out(fine.layout().size());

@@ -23,4 +23,10 @@ namespace capsflow {
 Eigen::VectorXd prolong_state(const CapsuleModel& coarse, const Eigen::VectorXd& y,
                               const CapsuleModel& fine);
 
+// The state of `fine` whose membrane is `surface` (fine's triangles) scaled about its volume centre
+// to fine's reference volume, with the sphere's centre and orientation of the coarse state y: the
+// last step of prolong_state and transfer_state (model/mesh_transfer.hpp).
+Eigen::VectorXd carried_state(const SurfaceMesh& surface, const Eigen::VectorXd& y,
+                              const CapsuleModel& fine);
+
 }  // namespace capsflow

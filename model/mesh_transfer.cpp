@@ -1,12 +1,11 @@
 #include "model/mesh_transfer.hpp"
 
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "mesh/geometry.hpp"
 #include "mesh/point_surface_distance.hpp"
+#include "model/mesh_continuation.hpp"
 
 namespace capsflow {
 namespace {
@@ -52,12 +51,7 @@ Eigen::VectorXd transfer_state(const CapsuleModel& coarse, const Eigen::VectorXd
     }
     surface.nodes.col(i) = moved;
   }
-  const Vec3 centre = volume_centre(surface);
-  const double scale = std::cbrt(fine.reference_volume() / enclosed_volume(surface));
-  Eigen::VectorXd out(fine.layout().size());
-  fine.layout().membrane(out) = (scale * (surface.nodes.colwise() - centre)).colwise() + centre;
-  out.tail(7) = y.tail(7);  // sphere centre and orientation
-  return out;
+  return carried_state(surface, y, fine);
 }
 
 }  // namespace capsflow
