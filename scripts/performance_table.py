@@ -3,8 +3,9 @@
 docs/performance.md, from one run of bench/capsule_step_bench.
 
 Runs the IntegratorStep benchmarks (rk2 at the level's default dt, rkc at dt 5e-4, double and
-mixed) on all cores together with MembraneSelf (the floor of the near and far field) and prints a
-Markdown table: ms per step, steps per unit time, hours per realisation of t = 0..50, the rkc / rk2
+mixed, on the stretched icosphere and on the isotropic mesh, where rk2 also takes dt 5e-4 or
+kStabilityMargin of its limit) on all cores together with MembraneSelf (the floor of the near and
+far field, icosphere only) and prints a Markdown table: ms per step, steps per unit time, hours per realisation of t = 0..50, the rkc / rk2
 ratio, and the floor of each (the stages' membrane self-interactions at the FMA peak, the sphere's
 parts and the membrane forces not counted). rk2 is the baseline measured in the same run.
 
@@ -23,7 +24,8 @@ REALISATION_TIME = 50.0  # bench/capsule_step_bench.cpp: kRealisationTime
 
 def run_bench(build, levels, repetitions):
     pattern = "|".join(str(level) for level in levels)
-    flt = (f"^(IntegratorStep(Rk2|Rkc)(Mixed)?|MembraneSelf)/level:({pattern})/threads:0")
+    flt = (f"^(IntegratorStep(Rk2|Rkc)(Isotropic)?(Mixed)?|MembraneSelf)/level:({pattern})"
+           "/threads:0")
     cmd = [f"{build}/bench/capsule_step_bench", f"--benchmark_filter={flt}",
            "--benchmark_format=json", "--benchmark_min_time=0.2",
            # Interleaved repetitions: a slow spell of a shared machine spreads over every row
@@ -60,27 +62,32 @@ def table(report):
     rows = medians(report)
     levels = sorted({int(name.split("/")[1].split(":")[1]) for name in rows
                      if name.startswith("IntegratorStep")})
-    out = ["| level | precision | rk2 dt | rk2 ms / step | rk2 h | rk2 floor h | rkc stages "
+    out = ["| level | mesh | precision | rk2 dt | rk2 ms / step | rk2 h | rk2 floor h | rkc stages "
            "| rkc ms / step | rkc h | rkc floor h | rkc / rk2 |",
-           "|---|---|---|---|---|---|---|---|---|---|---|"]
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    cases = [(mesh, mesh_suffix, precision, suffix)
+             for mesh, mesh_suffix in (("icosphere", ""), ("isotropic", "Isotropic"))
+             for precision, suffix in (("double", ""), ("mixed", "Mixed"))]
     for level in levels:
         self_row = rows.get(f"MembraneSelf/level:{level}/threads:0/real_time")
-        for precision, suffix in (("double", ""), ("mixed", "Mixed")):
-            rk2 = rows.get(f"IntegratorStepRk2{suffix}/level:{level}/threads:0/real_time")
-            rkc = rows.get(f"IntegratorStepRkc{suffix}/level:{level}/threads:0/real_time")
+        for mesh, mesh_suffix, precision, suffix in cases:
+            name = f"{mesh_suffix}{suffix}/level:{level}/threads:0/real_time"
+            rk2 = rows.get(f"IntegratorStepRk2{name}")
+            rkc = rows.get(f"IntegratorStepRkc{name}")
             if rk2 is None or rkc is None:
                 continue
             h2 = realisation_hours(to_ms(rk2), rk2["dt"])
             hc = realisation_hours(to_ms(rkc), rkc["dt"])
 
             def floor(row):
-                # step_floor_ms: two self-interactions at the floor (one rk2 step), double only.
-                if self_row is None or precision != "double":
+                # step_floor_ms: two self-interactions at the floor (one rk2 step), double on
+                # the icosphere only.
+                if self_row is None or precision != "double" or mesh != "icosphere":
                     return "-"
                 ms = self_row["step_floor_ms"] * row["stages"] / 2.0
                 return f"{realisation_hours(ms, row['dt']):.3g}"
 
-            out.append(f"| {level} | {precision} | {rk2['dt']:.3g} | {to_ms(rk2):.3g} | {h2:.3g} "
+            out.append(f"| {level} | {mesh} | {precision} | {rk2['dt']:.3g} | {to_ms(rk2):.3g} | {h2:.3g} "
                        f"| {floor(rk2)} | {int(rkc['stages'])} | {to_ms(rkc):.3g} | {hc:.3g} "
                        f"| {floor(rkc)} | {hc / h2:.2f} |")
     context = report.get("context", {})
@@ -92,7 +99,8 @@ def table(report):
 
 
 def rows_dt(rows, kind):
-    dts = sorted({r["dt"] for n, r in rows.items() if n.startswith(f"IntegratorStep{kind}")})
+    dts = sorted({r["dt"] for n, r in rows.items()
+                  if n.startswith(f"IntegratorStep{kind}") and "Isotropic" not in n})
     return ", ".join(f"{dt:g}" for dt in dts)
 
 

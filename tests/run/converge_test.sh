@@ -112,4 +112,11 @@ for bad in "$work/nowhere_{level}.h5" "$work/ladder/level_1/settle/realization_0
   grep -q -- "--settle-from" "$work/bad.err" || { echo "FAIL: message"; cat "$work/bad.err"; exit 1; }
   [ ! -e "$work/bad/level_1/settle" ] || { echo "FAIL: a refused ladder wrote runs"; exit 1; }
 done
+# The isotropic meshes are not nested: a ladder of them is refused, naming the key.
+if "$capsflow" converge "$work/tiny.toml" --levels 1,2 --out "$work/iso" \
+     --set 'mesh.membrane_mesh="isotropic"' > /dev/null 2> "$work/iso.err"; then
+  echo "FAIL: a ladder of isotropic meshes accepted"; exit 1
+fi
+grep -q "mesh.membrane_mesh" "$work/iso.err" || { echo "FAIL: message"; cat "$work/iso.err"; exit 1; }
+[ ! -e "$work/iso/level_1/settle" ] || { echo "FAIL: a refused ladder wrote runs"; exit 1; }
 echo "PASS: converge ladder consistent with its runs, resumable, analysable"
