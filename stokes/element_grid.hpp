@@ -71,6 +71,13 @@ class ElementGrid {
                        static_cast<long>(std::floor((x[d] + r - origin_[d]) / cell_size_)));
       if (lo[d] > hi[d]) return;
     }
+    // floor(v) for the chord's cell indices, inline: std::floor is a library call on the
+    // baseline x86-64 target, and this loop runs (2 radius / cell size + 2)^2 times per target.
+    const auto floor_index = [](double v) {
+      const long i = static_cast<long>(v);
+      return i - static_cast<long>(v < static_cast<double>(i));
+    };
+    const double per_cell = 1.0 / cell_size_;
     // Distance from x to the slab of cells with index c along d (0 inside it), less the margin.
     const auto gap = [&](int d, long c) {
       const double low = origin_[d] + static_cast<double>(c) * cell_size_;
@@ -83,10 +90,8 @@ class ElementGrid {
         const double chord2 = r * r - gx * gx - gy * gy;
         if (chord2 < 0.0) continue;
         const double h = std::sqrt(chord2);
-        const long k0 =
-            std::max(lo[2], static_cast<long>(std::floor((x[2] - h - origin_[2]) / cell_size_)));
-        const long k1 =
-            std::min(hi[2], static_cast<long>(std::floor((x[2] + h - origin_[2]) / cell_size_)));
+        const long k0 = std::max(lo[2], floor_index((x[2] - h - origin_[2]) * per_cell));
+        const long k1 = std::min(hi[2], floor_index((x[2] + h - origin_[2]) * per_cell));
         if (k0 > k1) continue;
         const long row = (i * dims_[1] + j) * dims_[2];
         const int begin = cell_start_[row + k0], end = cell_start_[row + k1 + 1];
