@@ -173,7 +173,7 @@ std::vector<ConfigField> make_schema() {
     integer("mesh", "sphere_level", [](auto& c) -> auto& { return c.mesh.sphere_level; }, 0, 4,
             "icosphere subdivision level of the rigid sphere (paper: 2)"),
     choice("mesh", "membrane_mesh", [](auto& c) -> auto& { return c.mesh.membrane_mesh; },
-           "node placement of the generated spheroid: \"icosphere\" the icosphere of mesh.membrane_level stretched along the axes (on a 3:1 spheroid its equatorial elements are 3:1), \"isotropic\" near-equilateral triangles of one size with about as many nodes (fewer near-field points and a larger stable dt; not nested between levels, so no mesh ladder)"),
+           "node placement of the generated spheroid: \"icosphere\" the icosphere of mesh.membrane_level stretched along the axes (on a 3:1 spheroid its equatorial elements are 3:1), \"isotropic\" near-equilateral triangles of one size with about as many nodes (fewer near-field points and a larger stable dt; docs/notes/isotropic-mesh.md)"),
     text("mesh", "membrane_file", [](auto& c) -> auto& { return c.mesh.membrane_file; },
          "closed OFF/OBJ reference shape instead of the spheroid (\"\": the spheroid); relative to the working directory"),
 

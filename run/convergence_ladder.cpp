@@ -117,10 +117,6 @@ SimulationConfig settle_config(const SimulationConfig& config, int level, double
         config.run.initial_state + "\")");
   if (!config.mesh.membrane_file.empty())
     throw ConfigError("mesh.membrane_file: must be empty for a ladder of icosphere levels");
-  if (config.mesh.membrane_mesh != MembraneMesh::icosphere)
-    throw ConfigError(
-        "mesh.membrane_mesh: must be \"icosphere\" for a ladder (the ladder carries states "
-        "between nested levels; isotropic meshes of successive levels are not nested)");
   if (!(settle_time > 0.0)) throw ConfigError("--settle-time must be > 0");
   const LadderRung rung = ladder_rung(level, config);
   SimulationConfig c = config;

@@ -112,11 +112,19 @@ for bad in "$work/nowhere_{level}.h5" "$work/ladder/level_1/settle/realization_0
   grep -q -- "--settle-from" "$work/bad.err" || { echo "FAIL: message"; cat "$work/bad.err"; exit 1; }
   [ ! -e "$work/bad/level_1/settle" ] || { echo "FAIL: a refused ladder wrote runs"; exit 1; }
 done
-# The isotropic meshes are not nested: a ladder of them is refused, naming the key.
-if "$capsflow" converge "$work/tiny.toml" --levels 1,2 --out "$work/iso" \
-     --set 'mesh.membrane_mesh="isotropic"' > /dev/null 2> "$work/iso.err"; then
-  echo "FAIL: a ladder of isotropic meshes accepted"; exit 1
-fi
-grep -q "mesh.membrane_mesh" "$work/iso.err" || { echo "FAIL: message"; cat "$work/iso.err"; exit 1; }
-[ ! -e "$work/iso/level_1/settle" ] || { echo "FAIL: a refused ladder wrote runs"; exit 1; }
+# A ladder of isotropic meshes: each level settles its own capsule, so nothing needs nested levels.
+iso=(--levels 1,2 --realizations 2 --jobs 2 --settle-time 0.5 --out "$work/iso"
+     --set time.t_end=0.2 --set 'output.fit_window=[0.05,0.2]' --set 'forcing.amplitude=[10,10,0]'
+     --set capsule.axis=x --set 'mesh.membrane_mesh="isotropic"')
+"$capsflow" converge "$work/tiny.toml" "${iso[@]}" > /dev/null 2> "$work/iso.err" ||
+  { echo "FAIL: isotropic ladder"; cat "$work/iso.err"; exit 1; }
+"$python" - "$work/iso" <<'EOF'
+import json, pathlib, sys, tomllib
+ladder = pathlib.Path(sys.argv[1])
+table = json.loads((ladder / "convergence.json").read_text())
+assert [level["level"] for level in table["levels"]] == [1, 2], table["levels"]
+for level in (1, 2):
+    config = tomllib.loads((ladder / f"level_{level}/realization_0001/config.toml").read_text())
+    assert config["mesh"]["membrane_mesh"] == "isotropic", config["mesh"]
+EOF
 echo "PASS: converge ladder consistent with its runs, resumable, analysable"
