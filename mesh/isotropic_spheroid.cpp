@@ -117,12 +117,12 @@ SurfaceMesh isotropic_prolate_spheroid(int level, double aspect, Axis axis, doub
   for (std::size_t k = 1; k <= rings.size(); ++k) {
     const double t = polar_angle_at(arc, rings[k - 1]);
     const double r = profile.minor * std::sin(t);
-    const double z = profile.major * std::cos(t);
+    const double axial = profile.major * std::cos(t);
     const int count = std::max(3, static_cast<int>(std::lround(2.0 * kPi * r / h)));
     const Ring ring{static_cast<int>(points.size()), count, k % 2 == 1 ? 0.5 : 0.0};
     for (int i = 0; i < count; ++i) {
       const double phi = 2.0 * kPi * (i + ring.turn) / count;
-      points.emplace_back(z, r * std::cos(phi), r * std::sin(phi));
+      points.emplace_back(axial, r * std::cos(phi), r * std::sin(phi));
     }
     layout.push_back(ring);
   }
