@@ -39,6 +39,13 @@ SpheroidDrag spheroid_drag(double a, double b) {
           32 * kPi * a * (a * a + b * b) * e * e * e / (3 * ((1 + e * e) * l - 2 * e))};
 }
 
+// The same four resistances of a mesh, about its volume centre, the transverse ones averaged.
+SpheroidDrag measured_drag(const SurfaceMesh& mesh) {
+  const RigidBody body(mesh, volume_centre(mesh));
+  const Matrix6d& r = body.resistance_matrix();
+  return {r(2, 2), 0.5 * (r(0, 0) + r(1, 1)), r(5, 5), 0.5 * (r(3, 3) + r(4, 4))};
+}
+
 Eigen::Matrix3Xd zero_background(const RigidBody& body) {
   return Eigen::Matrix3Xd::Zero(3, body.nodes().cols());
 }
@@ -109,11 +116,8 @@ TEST(RigidBody, ProlateSpheroidDragMatchesOberbeckChwangWu) {
   // 3:1 spheroid of unit characteristic length along z, level 3 (1,280 triangles).
   const SpheroidAxes axes = spheroid_axes(3.0);
   const SpheroidDrag exact = spheroid_drag(axes.major, axes.minor);
-  const SurfaceMesh mesh = prolate_spheroid(3, 3.0, Axis::z);
-  const RigidBody body(mesh, volume_centre(mesh));
-  const Matrix6d& r = body.resistance_matrix();
-  const double axial = r(2, 2), transverse = 0.5 * (r(0, 0) + r(1, 1)), torque = r(5, 5);
-  const double transverse_torque = 0.5 * (r(3, 3) + r(4, 4));
+  const auto [axial, transverse, torque, transverse_torque] =
+      measured_drag(prolate_spheroid(3, 3.0, Axis::z));
   std::printf("transverse torque %.5f (exact %.5f)\n", transverse_torque, exact.transverse_torque);
   std::printf(
       "axial %.5f (exact %.5f)  transverse %.5f (exact %.5f)  axial torque %.5f (exact %.5f)\n",
@@ -129,17 +133,15 @@ TEST(RigidBody, ProlateSpheroidDragMatchesOberbeckChwangWu) {
 }
 
 TEST(RigidBody, IsotropicSpheroidMeshDragMatchesOberbeckChwangWu) {
-  // The same spheroid on the isotropic mesh of level 3 (648 nodes): measured errors 1.00e-3
-  // (axial) and 1.22e-3 (transverse), 1.5e-4 and 2.0e-4 at level 4 (2,544 nodes; the stretched
-  // icosphere's 7.8e-5 and 7.6e-5): its tips, where the curvature is, get no smaller elements.
-  // The stretched mesh's tolerance, 2e-3.
+  // The same spheroid on the isotropic mesh of level 3 (648 nodes, no ring gap): measured errors
+  // 1.00e-3 (axial) and 1.22e-3 (transverse), 1.5e-4 and 2.0e-4 at level 4 (2,544 nodes; the
+  // stretched icosphere's 7.8e-5 and 7.6e-5): its tips, where the curvature is, get no smaller
+  // elements. The stretched mesh's tolerance, 2e-3.
   const SpheroidAxes axes = spheroid_axes(3.0);
   const SpheroidDrag exact = spheroid_drag(axes.major, axes.minor);
-  const SurfaceMesh mesh = isotropic_prolate_spheroid(3, 3.0, Axis::z);
-  const RigidBody body(mesh, volume_centre(mesh));
-  const Matrix6d& r = body.resistance_matrix();
-  EXPECT_NEAR(r(2, 2) / exact.axial, 1.0, 2e-3);
-  EXPECT_NEAR(0.5 * (r(0, 0) + r(1, 1)) / exact.transverse, 1.0, 2e-3);
+  const SpheroidDrag drag = measured_drag(isotropic_prolate_spheroid(3, 3.0, Axis::z));
+  EXPECT_NEAR(drag.axial / exact.axial, 1.0, 2e-3);
+  EXPECT_NEAR(drag.transverse / exact.transverse, 1.0, 2e-3);
 }
 
 TEST(RigidBody, MobilityInvertsResistanceWithBackgroundFlow) {

@@ -25,15 +25,6 @@ def deformed_state(model):
     return model.pack_state(x, centre, model.orientation(y)), x
 
 
-def nodal_areas(x, triangles):
-    a, b, c = (x[:, triangles[k]] for k in range(3))
-    area = 0.5 * np.linalg.norm(np.cross(b - a, c - a, axis=0), axis=0)
-    w = np.zeros(x.shape[1])
-    for k in range(3):
-        np.add.at(w, triangles[k], area / 3)
-    return w
-
-
 def velocity(level, mesh):
     config = cf.Config(f'[mesh]\nmembrane_level = {level}\nsphere_level = 2\n'
                        f'membrane_mesh = "{mesh}"\n[run]\nstart = "reference"\n')
@@ -42,7 +33,9 @@ def velocity(level, mesh):
     dydt = model.evaluate(y, (3.0, -2.0, 10.0))
     n = model.node_count
     u = dydt[:3 * n].reshape(n, 3).T
-    w = nodal_areas(x, np.array(model.reference_membrane.triangles))
+    surface = model.reference_membrane
+    surface.nodes = x
+    w = np.array(surface.nodal_areas())
     return {"level": level, "nodes": n,
             "sphere_velocity": dydt[3 * n:3 * n + 3].tolist(),
             "membrane_mean_velocity": (u @ w / w.sum()).tolist()}
