@@ -6,6 +6,7 @@ add_library(capsflow_stokes
   far_field_batch.cpp
   far_field_backend.cpp
   near_field.cpp
+  near_neighbour_lists.cpp
   close_candidates.cpp
   polar_rule.cpp
   sphere_surface.cpp

@@ -37,18 +37,19 @@ HWY_INLINE void AddBlendedStokeslets(D d, M inside, V rx, V ry, V rz, V r2, V s,
   az = hn::MulAdd(rz, b, hn::MulAdd(fz, a, az));
 }
 
-// The loop of both point sums: psi G f of the points in the ranges, in lanes of D, added to the
-// accumulators; after_vector() runs after every vector.
-template <class D, class T, class AfterVector, class V = hn::Vec<D>>
+// The loop of the point sums: psi G f of the points in the ranges, in lanes of D, added to the
+// accumulators; before_vector(i) runs before the vector of points i .. i + lanes - 1.
+template <class D, class T, class BeforeVector, class V = hn::Vec<D>>
 HWY_INLINE void SumOverRanges(D d, const PointArrays<T>& p, const PointRange* ranges,
                               int range_count, T x, T y, T z, T inv_rho2, V& ax, V& ay, V& az,
-                              AfterVector&& after_vector) {
+                              BeforeVector&& before_vector) {
   const int lanes = static_cast<int>(hn::Lanes(d));
   const V tx = hn::Set(d, x), ty = hn::Set(d, y), tz = hn::Set(d, z);
   const V k = hn::Set(d, inv_rho2), one = hn::Set(d, T(1));
   const V coincident = hn::Set(d, static_cast<T>(kCoincidentPoint));
   for (int r = 0; r < range_count; ++r) {
     for (int i = ranges[r].begin; i < ranges[r].end; i += lanes) {
+      before_vector(i);
       const auto in_range = hn::FirstN(d, static_cast<std::size_t>(ranges[r].end - i));
       const V rx = hn::Sub(tx, hn::LoadU(d, p.x + i));
       const V ry = hn::Sub(ty, hn::LoadU(d, p.y + i));
@@ -61,7 +62,6 @@ HWY_INLINE void SumOverRanges(D d, const PointArrays<T>& p, const PointRange* ra
       // arithmetic (docs/notes/step-cost.md). Masked lanes add exact zeros.
       AddBlendedStokeslets(d, inside, rx, ry, rz, r2, s, hn::LoadU(d, p.fx + i),
                            hn::LoadU(d, p.fy + i), hn::LoadU(d, p.fz + i), ax, ay, az);
-      after_vector();
     }
   }
 }
@@ -70,17 +70,21 @@ void BlendedPointSum(const BlendedPoints& p, const PointRange* ranges, int range
                      double y, double z, double inv_rho2, double* out) {
   const hn::ScalableTag<double> d;
   auto ax = hn::Zero(d), ay = ax, az = ax;
-  SumOverRanges(d, p, ranges, range_count, x, y, z, inv_rho2, ax, ay, az, [] {});
+  SumOverRanges(d, p, ranges, range_count, x, y, z, inv_rho2, ax, ay, az, [](int) {});
   StoreLaneSums(d, ax, ay, az, out);
 }
 
 // Float lanes (twice as many per vector); each lane's float sum is added to a double one every
 // kMixedFlush vectors, so no float sum holds more than kMixedFlush terms, and the lanes' double
-// sums are added in lane order at the end.
+// sums are added in lane order at the end. by_index: the groups of kMixedFlush vectors are fixed
+// by the points' indices (i / (kMixedFlush lanes)), not counted along the ranges, so that a
+// superset of aligned ranges whose extra points add zeros gives the same bits
+// (blended_block_sum_mixed).
 constexpr int kMixedFlush = 128;
 
 void BlendedPointSumMixed(const BlendedPointsMixed& p, const PointRange* ranges, int range_count,
-                          double x, double y, double z, double inv_rho2, double* out) {
+                          double x, double y, double z, double inv_rho2, bool by_index,
+                          double* out) {
   const hn::ScalableTag<float> d;
   const int lanes = static_cast<int>(hn::Lanes(d));
   const auto zero = hn::Zero(d);
@@ -95,10 +99,15 @@ void BlendedPointSumMixed(const BlendedPointsMixed& p, const PointRange* ranges,
       for (int l = 0; l < lanes; ++l) total[c][l] += lane_sums[c][l];
     ax = ay = az = zero;
   };
-  int vectors = 0;
+  int vectors = 0, group = -1;
+  const int group_points = kMixedFlush * lanes;
   SumOverRanges(d, p, ranges, range_count, static_cast<float>(x), static_cast<float>(y),
-                static_cast<float>(z), static_cast<float>(inv_rho2), ax, ay, az, [&] {
-                  if (++vectors == kMixedFlush) flush(), vectors = 0;
+                static_cast<float>(z), static_cast<float>(inv_rho2), ax, ay, az, [&](int i) {
+                  if (by_index) {
+                    if (i / group_points != group) flush(), group = i / group_points;
+                  } else if (vectors++ == kMixedFlush) {
+                    flush(), vectors = 1;
+                  }
                 });
   flush();
   for (int c = 0; c < 3; ++c) {
@@ -177,7 +186,16 @@ std::array<double, 3> blended_point_sum_mixed(const BlendedPointsMixed& points,
                                               double y, double z, double inv_rho2) {
   std::array<double, 3> out{};
   HWY_DYNAMIC_DISPATCH(BlendedPointSumMixed)
-  (points, ranges, range_count, x, y, z, inv_rho2, out.data());
+  (points, ranges, range_count, x, y, z, inv_rho2, false, out.data());
+  return out;
+}
+
+std::array<double, 3> blended_block_sum_mixed(const BlendedPointsMixed& points,
+                                              const PointRange* ranges, int range_count, double x,
+                                              double y, double z, double inv_rho2) {
+  std::array<double, 3> out{};
+  HWY_DYNAMIC_DISPATCH(BlendedPointSumMixed)
+  (points, ranges, range_count, x, y, z, inv_rho2, true, out.data());
   return out;
 }
 

@@ -89,6 +89,15 @@ std::array<double, 3> blended_point_sum_mixed(const BlendedPointsMixed& points,
                                               const PointRange* ranges, int range_count, double x,
                                               double y, double z, double inv_rho2);
 
+// Both sums over ranges whose ends are multiples of 16 points (NearNeighbourLists' blocks), with
+// every point's lane and float group fixed by its index: the result is the same, bit for bit, for
+// any set of such ranges that holds the same points inside the ball (those outside add exact
+// zeros). In double blended_point_sum is already so: its vectors start at the ranges' aligned
+// begins.
+std::array<double, 3> blended_block_sum_mixed(const BlendedPointsMixed& points,
+                                              const PointRange* ranges, int range_count, double x,
+                                              double y, double z, double inv_rho2);
+
 // The flat pieces of a target's close elements (element_integrals.hpp's adaptive subdivision),
 // each stored as kPieceValues doubles: its corners p0, p1, p2 and its area times the corner
 // densities, A f0, A f1, A f2 (x, y, z each). flat_piece_sum expands them into Radon's 7 points

@@ -17,6 +17,7 @@
 #include "stokes/element_grid.hpp"
 #include "stokes/far_field.hpp"
 #include "stokes/near_field.hpp"
+#include "stokes/near_neighbour_lists.hpp"
 #include "stokes/triangle_quadrature.hpp"
 
 namespace capsflow {
@@ -46,6 +47,7 @@ void round_to_float(const std::array<const std::vector<double>*, 6>& from, Eigen
     to[c].assign(static_cast<std::size_t>(count + kMixedPointPad), 0.0f);
     const double* in = from[c]->data();
     float* out = to[c].data();
+#pragma omp parallel for schedule(static)
     for (Eigen::Index i = 0; i < count; ++i) out[i] = static_cast<float>(in[i]);
   }
 }
@@ -105,9 +107,14 @@ struct SingleLayerOperator::Workspace {
   double blend_radius(Eigen::Index self_node) const {
     return self_node >= 0 ? far_blend_radius * node_size[self_node] / h_max : far_blend_radius;
   }
+  Eigen::VectorXd node_rho;   // blend_radius(j) of every node j
   Eigen::VectorXd diameter2;  // longest edge squared
   Eigen::VectorXd longest_edge;
-  ElementGrid grid;       // element centroids, cell size rho + longest edge (assemble_self)
+  ElementGrid grid;  // element centroids, cell size rho + longest edge (assemble_self)
+  // The searches of apply_to_points (and of apply_self on curved elements), built on the first
+  // call that needs them after the sources changed (build_search): apply_self on flat elements
+  // reads its Verlet lists instead.
+  bool search_ready = false;
   ElementGrid node_grid;  // nodes, cell size rho
   // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max / 2 (a target
   // scans 5 x 5 x 5 cells), to find the elements that need an accurate integral (the target's own
@@ -123,6 +130,12 @@ struct SingleLayerOperator::Workspace {
   Eigen::Matrix3Xd near_points;
   ElementGrid point_grid;
   std::vector<double> px, py, pz, pfx, pfy, pfz;
+  // apply_self on flat elements: the blended point set in its fixed order (near_points), padded
+  // with zero weights to whole blocks, summed over each node's Verlet list
+  // (near_neighbour_lists.hpp), which is rebuilt only when the nodes have moved beyond its skin.
+  std::vector<double> bx, by, bz, bfx, bfy, bfz;
+  std::array<std::vector<float>, 6> mixed_blocks;
+  NearNeighbourLists self_lists;
   // solver.precision = "mixed": the blended point set and the 7-point parts rounded to float, so
   // that a point's part removed again is the very float term the ball sum added
   std::array<std::vector<float>, 6> mixed_points, mixed_seven_points;
@@ -261,8 +274,10 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   w.coincident_radius2 = kCoincidentPoint * smallest_ball * smallest_ball;
   // Every element with a point inside a blending ball (|x - centroid| < rho + longest edge) lies in
   // the 27 cells around x; every node inside it likewise.
+  w.node_rho.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) w.node_rho[j] = w.blend_radius(j);
+  w.search_ready = false;
   if (!density) w.grid.build(w.centroids, w.far_blend_radius + w.h_max);
-  w.node_grid.build(nodes, w.far_blend_radius);
   constexpr int kPad = PointBuffer::kPad;
   w.qw.resize(7 * m);
   for (auto* v : {&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz})
@@ -316,6 +331,40 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
     }
   }
   if (!density) return;
+  // Curved elements: the far field already is the 7-point rule, so its local part needs no
+  // correction beyond the close elements' (evaluate).
+  if (sphere) return;
+  // The blended point set of the apply calls: the elements' 7 points with w_q A_e f(y_q) and the
+  // nodes with -A_j f_j.
+  const Eigen::Index p_count = 7 * m + n;
+  w.near_points.resize(3, p_count);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
+  w.near_points.rightCols(n) = nodes;
+  const Eigen::Index padded = (p_count + NearNeighbourLists::kBlock - 1) /
+                              NearNeighbourLists::kBlock * NearNeighbourLists::kBlock;
+  for (auto* v : {&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}) v->resize(padded);
+  for (Eigen::Index i = 0; i < padded; ++i) {
+    const Eigen::Index k = i < p_count ? i : 0;
+    w.bx[i] = w.near_points(0, k), w.by[i] = w.near_points(1, k), w.bz[i] = w.near_points(2, k);
+  }
+  std::copy(w.qfx.begin(), w.qfx.begin() + 7 * m, w.bfx.begin());
+  std::copy(w.qfy.begin(), w.qfy.begin() + 7 * m, w.bfy.begin());
+  std::copy(w.qfz.begin(), w.qfz.begin() + 7 * m, w.bfz.begin());
+  for (Eigen::Index j = 0; j < n; ++j)
+    w.bfx[7 * m + j] = -w.wx[j], w.bfy[7 * m + j] = -w.wy[j], w.bfz[7 * m + j] = -w.wz[j];
+  std::fill(w.bfx.begin() + p_count, w.bfx.end(), 0.0);
+  std::fill(w.bfy.begin() + p_count, w.bfy.end(), 0.0);
+  std::fill(w.bfz.begin() + p_count, w.bfz.end(), 0.0);
+  if (options_.precision != FarFieldPrecision::mixed) return;
+  round_to_float({&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}, padded, w.mixed_blocks);
+  round_to_float({&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz}, 7 * m, w.mixed_seven_points);
+}
+
+void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes) const {
+  Workspace& w = *work_;
+  const Eigen::Index n = node_count_, m = triangles_.cols();
+  w.node_grid.build(nodes, w.far_blend_radius);
   const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
   w.close_grid.build(w.centroids, 0.5 * ratio * w.h_max);
   for (auto* v : {&w.cx, &w.cy, &w.cz, &w.cdiam2}) v->resize(m + kCloseCandidatePad, 0.0);
@@ -324,31 +373,19 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
     w.cx[k] = w.centroids(0, e), w.cy[k] = w.centroids(1, e), w.cz[k] = w.centroids(2, e);
     w.cdiam2[k] = w.diameter2[e];
   }
-  // Curved elements: the far field already is the 7-point rule, so its local part needs no
-  // correction beyond the close elements' (evaluate).
-  if (sphere) return;
-  // The blended point set of the apply calls: the elements' 7 points with w_q A_e f(y_q) and the
-  // nodes with -A_j f_j, sorted by cells of size rho_max / kPointCellsPerRadius.
+  w.search_ready = true;
+  if (w.sphere) return;
+  // The blended point set sorted by cells of size rho_max / kPointCellsPerRadius.
   const Eigen::Index p_count = 7 * m + n;
-  w.near_points.resize(3, p_count);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
-  w.near_points.rightCols(n) = nodes;
+  constexpr int kPad = PointBuffer::kPad;
   w.point_grid.build(w.near_points, w.far_blend_radius / kPointCellsPerRadius);
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
 #pragma omp parallel for schedule(static)
   for (Eigen::Index k = 0; k < p_count; ++k) {
     const Eigen::Index i = order[k];
-    w.px[k] = w.near_points(0, i);
-    w.py[k] = w.near_points(1, i);
-    w.pz[k] = w.near_points(2, i);
-    if (i < 7 * m) {
-      w.pfx[k] = w.qfx[i], w.pfy[k] = w.qfy[i], w.pfz[k] = w.qfz[i];
-    } else {
-      const Eigen::Index j = i - 7 * m;
-      w.pfx[k] = -w.wx[j], w.pfy[k] = -w.wy[j], w.pfz[k] = -w.wz[j];
-    }
+    w.px[k] = w.bx[i], w.py[k] = w.by[i], w.pz[k] = w.bz[i];
+    w.pfx[k] = w.bfx[i], w.pfy[k] = w.bfy[i], w.pfz[k] = w.bfz[i];
   }
   for (Eigen::Index k = p_count; k < p_count + kPad; ++k) {
     w.px[k] = w.px[0], w.py[k] = w.py[0], w.pz[k] = w.pz[0];
@@ -356,7 +393,6 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   }
   if (options_.precision != FarFieldPrecision::mixed) return;
   round_to_float({&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}, p_count, w.mixed_points);
-  round_to_float({&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz}, 7 * m, w.mixed_seven_points);
 }
 
 namespace {
@@ -433,6 +469,19 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   check_nodes(density);
   prepare(source_nodes, &density);
   Workspace& w = *work_;
+  const double ratio2 =
+      options_.quadrature.subdivision_ratio * options_.quadrature.subdivision_ratio;
+  const double close2 = std::max(1.0, ratio2);
+  // apply_self on flat elements reads its Verlet lists (rebuilt when they no longer cover the
+  // nodes); the other calls search the cell grids.
+  const bool listed = self && !w.sphere;
+  if (listed) {
+    const NearNeighbourLists::Geometry geometry{source_nodes, w.node_rho,  w.near_points,
+                                                w.centroids,  w.diameter2, close2};
+    if (!w.self_lists.covers(geometry)) w.self_lists.build(geometry);
+  } else if (!w.search_ready) {
+    build_search(source_nodes);
+  }
   const Eigen::Index t_count = targets.cols();
   if (!self) {
     w.tx.resize(t_count);
@@ -471,9 +520,6 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     for (auto* v : {&list.positions, &list.d2})
       if (v->size() < w.cx.size()) v->resize(w.cx.size());
   for (auto& t : w.thread_work) t.work = NearFieldWork{};
-  const double ratio2 =
-      options_.quadrature.subdivision_ratio * options_.quadrature.subdivision_ratio;
-  const double close2 = std::max(1.0, ratio2);
   const BlendedPoints points{w.px.data(),  w.py.data(),  w.pz.data(),
                              w.pfx.data(), w.pfy.data(), w.pfz.data()};
   const BlendedPoints seven_points{w.qx.data(),  w.qy.data(),  w.qz.data(),
@@ -482,7 +528,10 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   // (near_field.hpp); the accurate integrals stay double.
   const bool mixed = options_.precision == FarFieldPrecision::mixed && !w.sphere;
   const BlendedPointsMixed mixed_points = mixed_view(w.mixed_points),
-                           mixed_seven_points = mixed_view(w.mixed_seven_points);
+                           mixed_seven_points = mixed_view(w.mixed_seven_points),
+                           mixed_blocks = mixed_view(w.mixed_blocks);
+  const BlendedPoints blocks{w.bx.data(),  w.by.data(),  w.bz.data(),
+                             w.bfx.data(), w.bfy.data(), w.bfz.data()};
 #pragma omp parallel for schedule(dynamic, 16)
   for (Eigen::Index t = 0; t < t_count; ++t) {
     const Vec3 x = targets.col(t);
@@ -506,7 +555,16 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     Vec3 acc(w.ux[t], w.uy[t], w.uz[t]);
     NearFieldWork& work = w.thread_work[omp_get_thread_num()].work;
     ++work.targets;
-    if (!w.sphere) {
+    if (listed) {
+      const PointRange* ball = w.self_lists.ball(static_cast<int>(t));
+      const int ball_count = w.self_lists.ball_count(static_cast<int>(t));
+      for (int r = 0; r < ball_count; ++r) work.ball_points += ball[r].end - ball[r].begin;
+      const std::array<double, 3> local =
+          mixed ? blended_block_sum_mixed(mixed_blocks, ball, ball_count, x.x(), x.y(), x.z(),
+                                          inv_rho2)
+                : blended_point_sum(blocks, ball, ball_count, x.x(), x.y(), x.z(), inv_rho2);
+      acc += Vec3(local[0], local[1], local[2]);
+    } else if (!w.sphere) {
       std::array<PointRange, kMaxPointRuns> ranges;
       int range_count = 0;
       w.point_grid.for_each_run_in_ball(x, rho, [&](int begin, int end) {
@@ -556,17 +614,27 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     };
     // Neither close nor containing the target (its vertices lie within one diameter of the
     // centroid) is the common case, decided first over whole vectors (close_candidates.hpp).
-    std::array<PointRange, kCloseRuns> runs;
-    int run_count = 0;
-    w.close_grid.for_each_run(x, kCloseHalo, [&](int begin, int end) {
-      runs[run_count++] = {begin, end};
-    });
-    Workspace::CandidateList& passed = w.close_candidates[omp_get_thread_num()];
-    const int passed_count =
-        close_candidates({w.cx.data(), w.cy.data(), w.cz.data(), w.cdiam2.data()}, runs.data(),
-                         run_count, x, close2, passed.positions.data(), passed.d2.data());
-    for (int q = 0; q < passed_count; ++q)
-      close_element(w.close_grid.items()[static_cast<int>(passed.positions[q])], passed.d2[q]);
+    if (listed) {
+      const int* candidates = w.self_lists.candidates(static_cast<int>(t));
+      const int candidate_count = w.self_lists.candidate_count(static_cast<int>(t));
+      for (int q = 0; q < candidate_count; ++q) {
+        const int e = candidates[q];
+        const double d2 = (x - w.centroids.col(e)).squaredNorm();
+        if (d2 < close2 * w.diameter2[e]) close_element(e, d2);
+      }
+    } else {
+      std::array<PointRange, kCloseRuns> runs;
+      int run_count = 0;
+      w.close_grid.for_each_run(x, kCloseHalo, [&](int begin, int end) {
+        runs[run_count++] = {begin, end};
+      });
+      Workspace::CandidateList& passed = w.close_candidates[omp_get_thread_num()];
+      const int passed_count =
+          close_candidates({w.cx.data(), w.cy.data(), w.cz.data(), w.cdiam2.data()}, runs.data(),
+                           run_count, x, close2, passed.positions.data(), passed.d2.data());
+      for (int q = 0; q < passed_count; ++q)
+        close_element(w.close_grid.items()[static_cast<int>(passed.positions[q])], passed.d2[q]);
+    }
     if (!removed.empty()) {
       const int count = static_cast<int>(removed.size());
       const std::array<double, 3> part =
@@ -606,6 +674,10 @@ NearFieldWork& NearFieldWork::operator+=(const NearFieldWork& o) {
 
 NearFieldWork SingleLayerOperator::last_near_field_work() const {
   return work_ ? work_->last_work : NearFieldWork{};
+}
+
+long SingleLayerOperator::neighbour_list_builds() const {
+  return work_ ? work_->self_lists.builds() : 0;
 }
 
 void SingleLayerOperator::apply_self(const Eigen::Matrix3Xd& source_nodes,

@@ -20,9 +20,11 @@
 //   ball r < rho: their vertex-rule part A_e/3 psi G(x - y_k) f_k is subtracted and the accurate
 //   integral of lambda_k psi G added (element_integrals.hpp: polar/Duffy for the elements
 //   containing the target node, adaptive subdivision with Radon's 7-point rule otherwise). The near
-//   elements are found from the current geometry with a cell grid (element_grid.hpp), O(N),
-//   whenever an apply call brings new nodes or density (a call with bitwise the same ones as the
-//   last reuses the work). Why blend instead of a sharp near/far cut: the vertex rule's O(h^2)
+//   elements are found with a cell grid (element_grid.hpp), O(N): apply_to_points builds it from
+//   the current geometry whenever a call brings new nodes or density (a call with bitwise the same
+//   ones as the last reuses the work); apply_self keeps per-node Verlet lists built with it
+//   (near_neighbour_lists.hpp) as long as they cover the nodes, with results independent of when
+//   they were built. Why blend instead of a sharp near/far cut: the vertex rule's O(h^2)
 //   error per element integrates, over the far zone, to a boundary term ~ h^2 / rho = O(h /
 //   near_distance) at a sharp cut-off (first order); with psi smooth that term vanishes and the
 //   error is O(h^2).
@@ -104,6 +106,9 @@ class SingleLayerOperator {
 
   // The near-field work of the last apply call (zero before the first).
   NearFieldWork last_near_field_work() const;
+  // How often apply_self has built its near field's Verlet lists (near_neighbour_lists.hpp): once,
+  // then again only when the nodes have moved relative to each other beyond the lists' skin.
+  long neighbour_list_builds() const;
 
   Eigen::Index node_count() const { return node_count_; }
   const Eigen::Matrix3Xi& triangles() const { return triangles_; }
@@ -115,6 +120,8 @@ class SingleLayerOperator {
   // keeps it when an apply call comes with bitwise the same nodes and density as the last one.
   void prepare(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
   void build_workspace(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
+  // The cell grids of the apply calls' searches, once per preparation (Workspace::search_ready).
+  void build_search(const Eigen::Matrix3Xd& source_nodes) const;
   void check_nodes(const Eigen::Matrix3Xd& source_nodes) const;
   void assemble_vertex_far_field(const Eigen::Matrix3Xd& source_nodes,
                                  Eigen::MatrixXd& k_mat) const;

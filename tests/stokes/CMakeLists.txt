@@ -1,5 +1,6 @@
 capsflow_add_test(stokes_unit_tests LABEL unit
   SOURCES quadrature_test.cpp single_layer_test.cpp sphere_surface_test.cpp element_grid_test.cpp
+          near_neighbour_lists_test.cpp
   LIBS capsflow_stokes)
 # The far- and near-field kernels and the close-element filter at every dispatched instruction set (Highway's DisableTargets).
 find_package(hwy REQUIRED)

@@ -156,6 +156,70 @@ TEST(NearField, MixedBlendedPointSumAgreesWithDoubleToSinglePrecisionAtEveryInst
   hwy::DisableTargets(0);
 }
 
+TEST(NearField, BlockSumsDoNotDependOnTheBlocksOutsideTheBallAtEveryInstructionSet) {
+  // Blocks of 16 points clustered around random centres, more than one 128-vector float group
+  // (2,048 points at 16 lanes): the sums over the blocks that hold a point inside the ball and
+  // over those plus every other block in between (adding exact zeros) agree bit for bit, in
+  // double and in mixed precision (near_neighbour_lists.hpp relies on it).
+  constexpr int kBlock = 16;
+  const int blocks = 400;
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> centre(-1.6, 1.6), offset(-0.05, 0.05), u(-1.0, 1.0);
+  std::array<std::vector<double>, 6> v;
+  for (int b = 0; b < blocks; ++b) {
+    const Vec3 c(centre(rng), centre(rng), centre(rng));
+    for (int i = 0; i < kBlock; ++i) {
+      for (int d = 0; d < 3; ++d) v[d].push_back(c[d] + offset(rng));
+      for (int d = 3; d < 6; ++d) v[d].push_back(u(rng));
+    }
+  }
+  std::array<std::vector<float>, 6> f;
+  for (int c = 0; c < 6; ++c) {
+    for (double value : v[c]) f[c].push_back(static_cast<float>(value));
+    f[c].resize(v[c].size() + kMixedPointPad, 0.0f);
+  }
+  const Vec3 x(0.1, -0.2, 0.3);
+  const double inv_rho2 = 1.0 / 0.81;
+  std::vector<PointRange> needed, spanning;
+  Vec3 ref = Vec3::Zero();
+  for (int b = 0; b < blocks; ++b) {
+    bool inside = false;
+    for (int i = b * kBlock; i < (b + 1) * kBlock; ++i) {
+      const Vec3 y(v[0][i], v[1][i], v[2][i]);
+      inside = inside || (y - x).squaredNorm() * inv_rho2 < 1.0;
+      ref += reference_term(x, y, Vec3(v[3][i], v[4][i], v[5][i]), inv_rho2);
+    }
+    if (!inside) continue;
+    if (!needed.empty() && needed.back().end == b * kBlock) {
+      needed.back().end += kBlock;
+    } else {
+      needed.push_back({b * kBlock, (b + 1) * kBlock});
+    }
+  }
+  ASSERT_GT(needed.size(), 10u);
+  spanning.push_back({needed.front().begin, needed.back().end});
+  const BlendedPoints points{v[0].data(), v[1].data(), v[2].data(),
+                             v[3].data(), v[4].data(), v[5].data()};
+  const BlendedPointsMixed mixed{f[0].data(), f[1].data(), f[2].data(),
+                                 f[3].data(), f[4].data(), f[5].data()};
+  const int n_needed = static_cast<int>(needed.size());
+  for (std::int64_t target : available_targets()) {
+    force_target(target);
+    const auto a =
+        blended_point_sum(points, needed.data(), n_needed, x.x(), x.y(), x.z(), inv_rho2);
+    const auto b = blended_point_sum(points, spanning.data(), 1, x.x(), x.y(), x.z(), inv_rho2);
+    EXPECT_EQ(a, b) << hwy::TargetName(target);
+    EXPECT_LT(relative_error(a, ref), 1e-14) << hwy::TargetName(target);
+    const auto am =
+        blended_block_sum_mixed(mixed, needed.data(), n_needed, x.x(), x.y(), x.z(), inv_rho2);
+    const auto bm =
+        blended_block_sum_mixed(mixed, spanning.data(), 1, x.x(), x.y(), x.z(), inv_rho2);
+    EXPECT_EQ(am, bm) << hwy::TargetName(target);
+    EXPECT_LT(relative_error(am, ref), 1e-6) << hwy::TargetName(target);
+  }
+  hwy::DisableTargets(0);
+}
+
 TEST(NearField, PolarRuleMatchesScalarBlocksAtEveryDispatchedInstructionSet) {
   const Vec3 a(0.1, -0.2, 0.3), b(1.3, 0.1, 0.2), c(0.4, 0.9, -0.1);
   const Vec3 fa(1.0, -0.5, 0.2), fb(0.3, 0.8, -1.1), fc(-0.7, 0.4, 0.6);

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "mesh/icosphere.hpp"
+#include "mesh/isotropic_spheroid.hpp"
 #include "stokes/triangle_quadrature.hpp"
 #include "tests/stokes/smooth_density.hpp"
 
@@ -172,13 +173,42 @@ TEST(SingleLayer, FarTargetsSeeThePointForceWithTheNodalAreaWeights) {
   EXPECT_LT((u.col(0) - expected).norm(), 1e-14 * expected.norm());
 }
 
+TEST(SingleLayer, ApplySelfDoesNotDependOnWhenItsNeighbourListsWereBuilt) {
+  // One operator reuses the lists built on the reference nodes for slightly moved ones; a fresh
+  // operator builds them on the moved nodes. Same bits, in double and in mixed precision (which is
+  // why a resumed run, whose lists are built at the resume, continues bit for bit).
+  const SurfaceMesh mesh = isotropic_prolate_spheroid(3, 3.0, Axis::z);
+  const Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
+  Eigen::Matrix3Xd moved = mesh.nodes;
+  for (Eigen::Index i = 0; i < moved.cols(); ++i)
+    moved.col(i) += 1e-4 * Vec3(std::sin(3.0 * moved(2, i)), moved(0, i), moved(1, i));
+  for (FarFieldPrecision precision :
+       {FarFieldPrecision::double_precision, FarFieldPrecision::mixed}) {
+    SingleLayerOptions options;
+    options.precision = precision;
+    const SingleLayerOperator reusing(mesh, options), fresh(mesh, options);
+    Eigen::Matrix3Xd u_reference, u_reused, u_fresh;
+    reusing.apply_self(mesh.nodes, f, u_reference);
+    reusing.apply_self(moved, f, u_reused);
+    fresh.apply_self(moved, f, u_fresh);
+    EXPECT_EQ(reusing.neighbour_list_builds(), 1);
+    EXPECT_EQ(fresh.neighbour_list_builds(), 1);
+    EXPECT_GT((u_reused - u_reference).norm(), 0.0);
+    EXPECT_TRUE(u_reused == u_fresh);
+  }
+}
+
 TEST(SingleLayer, WarmedUpCallsDoNotAllocate) {
   const SurfaceMesh mesh = icosphere(2, 1.0);
   const SingleLayerOperator op(mesh);
   const Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
   Eigen::Matrix3Xd moved = mesh.nodes;
   moved.row(2) *= 1.2;
+  // Warmed up on both surfaces: the near field's Verlet lists are rebuilt on each (the stretch is
+  // beyond their skin), in buffers sized by the larger.
   Eigen::Matrix3Xd u;
+  op.apply_self(mesh.nodes, f, u);
+  op.apply_self(moved, f, u);
   op.apply_self(mesh.nodes, f, u);
   const long before = g_new_calls.load();
   op.apply_self(moved, f, u);

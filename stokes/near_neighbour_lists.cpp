@@ -1,0 +1,103 @@
+#include "stokes/near_neighbour_lists.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace capsflow {
+namespace {
+
+// Searched radii are widened by this relative margin, so that rounding in a distance cannot
+// leave out a point that the criterion counts in.
+constexpr double kRoundingMargin = 1e-12;
+
+// Ascending block indices -> runs of consecutive blocks as point ranges.
+void append_runs(const std::vector<int>& blocks, std::vector<PointRange>& runs) {
+  runs.clear();
+  for (int b : blocks) {
+    const int begin = b * NearNeighbourLists::kBlock;
+    if (!runs.empty() && runs.back().end == begin) {
+      runs.back().end += NearNeighbourLists::kBlock;
+    } else {
+      runs.push_back({begin, begin + NearNeighbourLists::kBlock});
+    }
+  }
+}
+
+}  // namespace
+
+bool NearNeighbourLists::covers(const Geometry& g) const {
+  const Eigen::Index n = g.nodes.cols();
+  if (!built_ || n != built_nodes_.cols()) return false;
+  Vec3 mean = Vec3::Zero();
+  for (Eigen::Index i = 0; i < n; ++i) mean += g.nodes.col(i) - built_nodes_.col(i);
+  mean /= static_cast<double>(n);
+  double d2 = 0.0, growth = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    d2 = std::max(d2, (g.nodes.col(i) - built_nodes_.col(i) - mean).squaredNorm());
+    growth = std::max(growth, g.rho[i] - built_rho_[i]);
+  }
+  return 2.0 * std::sqrt(d2) * (1.0 + std::sqrt(g.close2)) + growth <= skin_;
+}
+
+void NearNeighbourLists::build(const Geometry& g) {
+  const Eigen::Index n = g.nodes.cols(), p = g.points.cols();
+  skin_ = kSkinFraction * g.rho.minCoeff();
+  const double close = std::sqrt(g.close2);
+  const double widen = 1.0 + kRoundingMargin;
+  point_grid_.build(g.points, (g.rho.maxCoeff() + skin_) * widen);
+  centroid_grid_.build(g.centroids, (close * std::sqrt(g.diameter2.maxCoeff()) + skin_) * widen);
+  target_ball_.resize(n);
+  target_candidates_.resize(n);
+  const std::size_t block_count = static_cast<std::size_t>((p + kBlock - 1) / kBlock);
+  if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    scratch_.resize(omp_get_max_threads());
+  for (ThreadScratch& s : scratch_)
+    if (s.marked.size() < block_count) s.marked.resize(block_count, 0);
+#pragma omp parallel
+  {
+    std::vector<char>& marked = scratch_[omp_get_thread_num()].marked;
+    std::vector<int>& blocks = scratch_[omp_get_thread_num()].blocks;
+#pragma omp for schedule(dynamic, 16)
+    for (Eigen::Index t = 0; t < n; ++t) {
+      const Vec3 x = g.nodes.col(t);
+      const double reach = (g.rho[t] + skin_) * widen;
+      blocks.clear();
+      point_grid_.for_each_candidate(x, [&](int i) {
+        if ((g.points.col(i) - x).squaredNorm() >= reach * reach) return;
+        const int b = i / kBlock;
+        if (!marked[b]) marked[b] = 1, blocks.push_back(b);
+      });
+      std::sort(blocks.begin(), blocks.end());
+      for (int b : blocks) marked[b] = 0;
+      append_runs(blocks, target_ball_[t]);
+      std::vector<int>& candidates = target_candidates_[t];
+      candidates.clear();
+      centroid_grid_.for_each_candidate(x, [&](int e) {
+        const double limit = (close * std::sqrt(g.diameter2[e]) + skin_) * widen;
+        if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
+      });
+      std::sort(candidates.begin(), candidates.end());
+    }
+  }
+  ball_start_.assign(n + 1, 0);
+  candidate_start_.assign(n + 1, 0);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    ball_start_[t + 1] = ball_start_[t] + static_cast<int>(target_ball_[t].size());
+    candidate_start_[t + 1] = candidate_start_[t] + static_cast<int>(target_candidates_[t].size());
+  }
+  ball_.resize(ball_start_[n]);
+  candidates_.resize(candidate_start_[n]);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    std::copy(target_ball_[t].begin(), target_ball_[t].end(), ball_.begin() + ball_start_[t]);
+    std::copy(target_candidates_[t].begin(), target_candidates_[t].end(),
+              candidates_.begin() + candidate_start_[t]);
+  }
+  built_nodes_ = g.nodes;
+  built_rho_ = g.rho;
+  built_ = true;
+  ++builds_;
+}
+
+}  // namespace capsflow

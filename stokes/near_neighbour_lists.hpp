@@ -1,0 +1,82 @@
+#pragma once
+// Verlet lists of the single layer's near field on its own nodes (single_layer.cpp apply_self):
+// for every target node t, the blocks of kBlock consecutive points of the blended point set
+// (near_field.hpp, in its fixed order: Radon's 7 points of element e at 7 e .. 7 e + 6, then the
+// nodes) that hold a point within rho_t + skin of x_t, and the elements whose centroid lies
+// within sqrt(close2) longest edges + skin. Built on one geometry, they cover a later one when
+//   2 D (1 + sqrt(close2)) + max_t (rho_t - rho_t,built) <= skin,
+//   D = max_i |(x_i - x_i,built) - (mean displacement)|:
+// a common translation moves no point relative to a target; every point of the set is a convex
+// combination of its element's nodes, so relative to the mean it moved by at most D, the distance
+// from a target by at most 2 D, and an element's longest edge changed by at most 2 D.
+// The lists are supersets of what a target needs; the caller sums the ball in whole aligned
+// blocks (points outside the ball add exact zeros) and applies its exact tests to the
+// candidates, in ascending order, so its results do not depend on when the lists were built.
+// That keeps a run bitwise the same across a resume, which rebuilds them at another time.
+#include <vector>
+
+#include "mesh/surface_mesh.hpp"
+#include "stokes/element_grid.hpp"
+#include "stokes/near_field.hpp"
+
+namespace capsflow {
+
+class NearNeighbourLists {
+ public:
+  // Points per block: a multiple of every instruction set's lanes (16 floats on AVX-512), so a
+  // block's points always fall into the same lanes.
+  static constexpr int kBlock = 16;
+  // The skin as a fraction of the smallest blending radius: lists reach 10 % beyond the ball
+  // (about 1.2x its points) and stay valid until nodes have moved relative to each other by a few
+  // percent of an edge.
+  static constexpr double kSkinFraction = 0.1;
+
+  struct Geometry {
+    const Eigen::Matrix3Xd& nodes;      // 3 x N, the targets
+    const Eigen::VectorXd& rho;         // N blending radii
+    const Eigen::Matrix3Xd& points;     // 3 x P, the blended point set in its fixed order
+    const Eigen::Matrix3Xd& centroids;  // 3 x M
+    const Eigen::VectorXd& diameter2;   // M longest edges squared
+    double close2;                      // the candidates' squared distance in longest edges
+  };
+
+  // Whether the lists were built and still cover this geometry (the criterion above). O(N).
+  bool covers(const Geometry& g) const;
+  // Rebuilds the lists on g, in parallel over targets; keeps the buffers' capacity.
+  void build(const Geometry& g);
+
+  // Target t's blocks as point ranges [16 b0, 16 b1), ascending and disjoint; their end can pass
+  // the point count by up to kBlock - 1 (the caller pads the arrays with zero weights).
+  const PointRange* ball(int t) const { return ball_.data() + ball_start_[t]; }
+  int ball_count(int t) const { return ball_start_[t + 1] - ball_start_[t]; }
+  // Target t's candidate elements, ascending.
+  const int* candidates(int t) const { return candidates_.data() + candidate_start_[t]; }
+  int candidate_count(int t) const { return candidate_start_[t + 1] - candidate_start_[t]; }
+
+  // Times build() ran (diagnostics and tests).
+  long builds() const { return builds_; }
+
+ private:
+  bool built_ = false;
+  long builds_ = 0;
+  double skin_ = 0.0;
+  Eigen::Matrix3Xd built_nodes_;
+  Eigen::VectorXd built_rho_;
+  std::vector<PointRange> ball_;
+  std::vector<int> ball_start_;
+  std::vector<int> candidates_;
+  std::vector<int> candidate_start_;
+  // Scratch of build(), kept so that rebuilds on geometries seen before do not allocate: the
+  // searches' grids, each target's lists between the parallel search and the concatenation, and
+  // per thread the blocks found so far.
+  ElementGrid point_grid_, centroid_grid_;
+  std::vector<std::vector<PointRange>> target_ball_;
+  std::vector<std::vector<int>> target_candidates_;
+  struct alignas(64) ThreadScratch {
+    std::vector<char> marked;
+    std::vector<int> blocks;
+  };
+  std::vector<ThreadScratch> scratch_;
+};
+
+}  // namespace capsflow
