@@ -38,16 +38,26 @@ bool NearNeighbourLists::covers(const Geometry& g) const {
     d2 = std::max(d2, (g.nodes.col(i) - built_nodes_.col(i) - mean).squaredNorm());
     growth = std::max(growth, g.rho[i] - built_rho_[i]);
   }
-  return 2.0 * std::sqrt(d2) * (1.0 + std::sqrt(g.close2)) + growth <= skin_;
+  const double d = std::sqrt(d2);
+  return 2.0 * d + growth <= skin_ && 2.0 * d * (1.0 + std::sqrt(g.close2)) <= candidate_skin_;
 }
 
 void NearNeighbourLists::build(const Geometry& g) {
-  const Eigen::Index n = g.nodes.cols(), p = g.points.cols();
-  skin_ = kSkinFraction * g.rho.minCoeff();
+  const Eigen::Index n = g.nodes.cols(), m = g.centroids.cols(), p = g.points.cols();
   const double close = std::sqrt(g.close2);
+  skin_ = kSkinFraction * g.rho.minCoeff();
+  candidate_skin_ = (1.0 + close) * skin_;
   const double widen = 1.0 + kRoundingMargin;
-  point_grid_.build(g.points, (g.rho.maxCoeff() + skin_) * widen);
-  centroid_grid_.build(g.centroids, (close * std::sqrt(g.diameter2.maxCoeff()) + skin_) * widen);
+  // The ball's points are searched element by element (an element's 7 points lie within its
+  // longest edge of its centroid), then node by node; cells of a quarter of the largest searched
+  // radius, scanned by for_each_run_in_ball, test about twice what the ball holds.
+  const double diameter_max = std::sqrt(g.diameter2.maxCoeff());
+  const double ball_max = (g.rho.maxCoeff() + skin_) * widen;
+  element_grid_.build(g.centroids, (ball_max + diameter_max) / 4.0);
+  node_grid_.build(g.nodes, ball_max / 4.0);
+  const double candidate_reach =
+      (close * std::sqrt(g.diameter2.maxCoeff()) + candidate_skin_) * widen;
+  centroid_grid_.build(g.centroids, candidate_reach / 4.0);
   target_ball_.resize(n);
   target_candidates_.resize(n);
   const std::size_t block_count = static_cast<std::size_t>((p + kBlock - 1) / kBlock);
@@ -64,19 +74,36 @@ void NearNeighbourLists::build(const Geometry& g) {
       const Vec3 x = g.nodes.col(t);
       const double reach = (g.rho[t] + skin_) * widen;
       blocks.clear();
-      point_grid_.for_each_candidate(x, [&](int i) {
+      const auto mark = [&](Eigen::Index i) {
         if ((g.points.col(i) - x).squaredNorm() >= reach * reach) return;
-        const int b = i / kBlock;
+        const int b = static_cast<int>(i / kBlock);
         if (!marked[b]) marked[b] = 1, blocks.push_back(b);
+      };
+      const std::vector<int>& elements = element_grid_.items();
+      element_grid_.for_each_run_in_ball(x, reach + diameter_max, [&](int begin, int end) {
+        for (int k = begin; k < end; ++k) {
+          const int e = elements[k];
+          const double bound = reach + std::sqrt(g.diameter2[e]);
+          if ((g.centroids.col(e) - x).squaredNorm() >= bound * bound) continue;
+          for (int q = 0; q < 7; ++q) mark(7 * static_cast<Eigen::Index>(e) + q);
+        }
+      });
+      const std::vector<int>& nodes = node_grid_.items();
+      node_grid_.for_each_run_in_ball(x, reach, [&](int begin, int end) {
+        for (int k = begin; k < end; ++k) mark(7 * m + nodes[k]);
       });
       std::sort(blocks.begin(), blocks.end());
       for (int b : blocks) marked[b] = 0;
       append_runs(blocks, target_ball_[t]);
       std::vector<int>& candidates = target_candidates_[t];
       candidates.clear();
-      centroid_grid_.for_each_candidate(x, [&](int e) {
-        const double limit = (close * std::sqrt(g.diameter2[e]) + skin_) * widen;
-        if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
+      const std::vector<int>& near_elements = centroid_grid_.items();
+      centroid_grid_.for_each_run_in_ball(x, candidate_reach, [&](int begin, int end) {
+        for (int k = begin; k < end; ++k) {
+          const int e = near_elements[k];
+          const double limit = (close * std::sqrt(g.diameter2[e]) + candidate_skin_) * widen;
+          if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
+        }
       });
       std::sort(candidates.begin(), candidates.end());
     }

@@ -34,7 +34,7 @@ class NearNeighbourLists {
   struct Geometry {
     const Eigen::Matrix3Xd& nodes;      // 3 x N, the targets
     const Eigen::VectorXd& rho;         // N blending radii
-    const Eigen::Matrix3Xd& points;     // 3 x P, the blended point set in its fixed order
+    const Eigen::Matrix3Xd& points;     // 3 x (7 M + N), the blended point set in its fixed order
     const Eigen::Matrix3Xd& centroids;  // 3 x M
     const Eigen::VectorXd& diameter2;   // M longest edges squared
     double close2;                      // the candidates' squared distance in longest edges
@@ -59,7 +59,7 @@ class NearNeighbourLists {
  private:
   bool built_ = false;
   long builds_ = 0;
-  double skin_ = 0.0;
+  double skin_ = 0.0, candidate_skin_ = 0.0;
   Eigen::Matrix3Xd built_nodes_;
   Eigen::VectorXd built_rho_;
   std::vector<PointRange> ball_;
@@ -69,7 +69,7 @@ class NearNeighbourLists {
   // Scratch of build(), kept so that rebuilds on geometries seen before do not allocate: the
   // searches' grids, each target's lists between the parallel search and the concatenation, and
   // per thread the blocks found so far.
-  ElementGrid point_grid_, centroid_grid_;
+  ElementGrid element_grid_, node_grid_, centroid_grid_;
   std::vector<std::vector<PointRange>> target_ball_;
   std::vector<std::vector<int>> target_candidates_;
   struct alignas(64) ThreadScratch {

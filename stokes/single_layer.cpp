@@ -115,6 +115,11 @@ struct SingleLayerOperator::Workspace {
   // call that needs them after the sources changed (build_search): apply_self on flat elements
   // reads its Verlet lists instead.
   bool search_ready = false;
+  // The targets' bounding box the searches cover, and the nodes, elements and blended points
+  // (indices) within reach of it, which the grids below hold in their cells.
+  Vec3 search_low = Vec3::Zero(), search_high = Vec3::Zero();
+  std::vector<int> search_nodes, search_elements, search_points;
+  Eigen::Matrix3Xd search_positions;
   ElementGrid node_grid;  // nodes, cell size rho
   // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max / 2 (a target
   // scans 5 x 5 x 5 cells), to find the elements that need an accurate integral (the target's own
@@ -344,51 +349,71 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   const Eigen::Index padded = (p_count + NearNeighbourLists::kBlock - 1) /
                               NearNeighbourLists::kBlock * NearNeighbourLists::kBlock;
   for (auto* v : {&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}) v->resize(padded);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < padded; ++i) {
     const Eigen::Index k = i < p_count ? i : 0;
     w.bx[i] = w.near_points(0, k), w.by[i] = w.near_points(1, k), w.bz[i] = w.near_points(2, k);
+    const bool node = i >= 7 * m && i < p_count;
+    w.bfx[i] = i < 7 * m ? w.qfx[i] : node ? -w.wx[i - 7 * m] : 0.0;
+    w.bfy[i] = i < 7 * m ? w.qfy[i] : node ? -w.wy[i - 7 * m] : 0.0;
+    w.bfz[i] = i < 7 * m ? w.qfz[i] : node ? -w.wz[i - 7 * m] : 0.0;
   }
-  std::copy(w.qfx.begin(), w.qfx.begin() + 7 * m, w.bfx.begin());
-  std::copy(w.qfy.begin(), w.qfy.begin() + 7 * m, w.bfy.begin());
-  std::copy(w.qfz.begin(), w.qfz.begin() + 7 * m, w.bfz.begin());
-  for (Eigen::Index j = 0; j < n; ++j)
-    w.bfx[7 * m + j] = -w.wx[j], w.bfy[7 * m + j] = -w.wy[j], w.bfz[7 * m + j] = -w.wz[j];
-  std::fill(w.bfx.begin() + p_count, w.bfx.end(), 0.0);
-  std::fill(w.bfy.begin() + p_count, w.bfy.end(), 0.0);
-  std::fill(w.bfz.begin() + p_count, w.bfz.end(), 0.0);
   if (options_.precision != FarFieldPrecision::mixed) return;
   round_to_float({&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}, padded, w.mixed_blocks);
   round_to_float({&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz}, 7 * m, w.mixed_seven_points);
 }
 
-void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes) const {
+void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes,
+                                       const Eigen::Matrix3Xd& targets) const {
   Workspace& w = *work_;
-  const Eigen::Index n = node_count_, m = triangles_.cols();
-  w.node_grid.build(nodes, w.far_blend_radius);
+  // Only what a target in the targets' bounding box can reach: nodes and blended points within
+  // the largest blending radius of the box, centroids within the close elements' reach.
+  const bool none = targets.cols() == 0;
+  w.search_low = none ? Vec3::Constant(INFINITY) : Vec3(targets.rowwise().minCoeff());
+  w.search_high = none ? Vec3::Constant(-INFINITY) : Vec3(targets.rowwise().maxCoeff());
   const double ratio = std::max(1.0, options_.quadrature.subdivision_ratio);
-  w.close_grid.build(w.centroids, 0.5 * ratio * w.h_max);
-  for (auto* v : {&w.cx, &w.cy, &w.cz, &w.cdiam2}) v->resize(m + kCloseCandidatePad, 0.0);
-  for (Eigen::Index k = 0; k < m; ++k) {
-    const int e = w.close_grid.items()[k];
+  const auto within = [&](const Vec3& y, double margin) {
+    return ((y - w.search_low).array() >= -margin).all() &&
+           ((y - w.search_high).array() <= margin).all();
+  };
+  const double reach = w.far_blend_radius * (1.0 + 1e-12);
+  const auto select = [&](const Eigen::Matrix3Xd& positions, double margin,
+                          std::vector<int>& subset, Eigen::Matrix3Xd& selected) {
+    subset.clear();
+    for (Eigen::Index i = 0; i < positions.cols(); ++i)
+      if (within(positions.col(i), margin)) subset.push_back(static_cast<int>(i));
+    selected.resize(3, static_cast<Eigen::Index>(subset.size()));
+    for (std::size_t k = 0; k < subset.size(); ++k) selected.col(k) = positions.col(subset[k]);
+  };
+  select(nodes, reach, w.search_nodes, w.search_positions);
+  w.node_grid.build(w.search_positions, w.far_blend_radius);
+  select(w.centroids, ratio * w.h_max * (1.0 + 1e-12), w.search_elements, w.search_positions);
+  w.close_grid.build(w.search_positions, 0.5 * ratio * w.h_max);
+  const Eigen::Index m_near = static_cast<Eigen::Index>(w.search_elements.size());
+  for (auto* v : {&w.cx, &w.cy, &w.cz, &w.cdiam2}) v->resize(m_near + kCloseCandidatePad, 0.0);
+  for (Eigen::Index k = 0; k < m_near; ++k) {
+    const int e = w.search_elements[w.close_grid.items()[k]];
     w.cx[k] = w.centroids(0, e), w.cy[k] = w.centroids(1, e), w.cz[k] = w.centroids(2, e);
     w.cdiam2[k] = w.diameter2[e];
   }
   w.search_ready = true;
   if (w.sphere) return;
-  // The blended point set sorted by cells of size rho_max / kPointCellsPerRadius.
-  const Eigen::Index p_count = 7 * m + n;
+  // The blended point set near the box, sorted by cells of size rho_max / kPointCellsPerRadius.
+  select(w.near_points, reach, w.search_points, w.search_positions);
+  const Eigen::Index p_count = static_cast<Eigen::Index>(w.search_points.size());
   constexpr int kPad = PointBuffer::kPad;
-  w.point_grid.build(w.near_points, w.far_blend_radius / kPointCellsPerRadius);
+  w.point_grid.build(w.search_positions, w.far_blend_radius / kPointCellsPerRadius);
   for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
 #pragma omp parallel for schedule(static)
   for (Eigen::Index k = 0; k < p_count; ++k) {
-    const Eigen::Index i = order[k];
+    const Eigen::Index i = w.search_points[order[k]];
     w.px[k] = w.bx[i], w.py[k] = w.by[i], w.pz[k] = w.bz[i];
     w.pfx[k] = w.bfx[i], w.pfy[k] = w.bfy[i], w.pfz[k] = w.bfz[i];
   }
   for (Eigen::Index k = p_count; k < p_count + kPad; ++k) {
-    w.px[k] = w.px[0], w.py[k] = w.py[0], w.pz[k] = w.pz[0];
+    w.px[k] = p_count > 0 ? w.px[0] : 0.0, w.py[k] = p_count > 0 ? w.py[0] : 0.0,
+    w.pz[k] = p_count > 0 ? w.pz[0] : 0.0;
     w.pfx[k] = w.pfy[k] = w.pfz[k] = 0.0;
   }
   if (options_.precision != FarFieldPrecision::mixed) return;
@@ -479,8 +504,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     const NearNeighbourLists::Geometry geometry{source_nodes, w.node_rho,  w.near_points,
                                                 w.centroids,  w.diameter2, close2};
     if (!w.self_lists.covers(geometry)) w.self_lists.build(geometry);
-  } else if (!w.search_ready) {
-    build_search(source_nodes);
+  } else if (!w.search_ready || !search_covers(targets)) {
+    build_search(source_nodes, targets);
   }
   const Eigen::Index t_count = targets.cols();
   if (!self) {
@@ -542,7 +567,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     Eigen::Index scale_node = self_node;
     if (!self) {
       double best = w.far_blend_radius * w.far_blend_radius;
-      w.node_grid.for_each_candidate(x, [&](int j) {
+      w.node_grid.for_each_candidate(x, [&](int k) {
+        const int j = w.search_nodes[k];
         const double d2 = (x - Vec3(w.sx[j], w.sy[j], w.sz[j])).squaredNorm();
         if (d2 < best) best = d2, scale_node = j;
         if (d2 == 0.0) self_node = j;
@@ -633,7 +659,9 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
           close_candidates({w.cx.data(), w.cy.data(), w.cz.data(), w.cdiam2.data()}, runs.data(),
                            run_count, x, close2, passed.positions.data(), passed.d2.data());
       for (int q = 0; q < passed_count; ++q)
-        close_element(w.close_grid.items()[static_cast<int>(passed.positions[q])], passed.d2[q]);
+        close_element(
+            w.search_elements[w.close_grid.items()[static_cast<int>(passed.positions[q])]],
+            passed.d2[q]);
     }
     if (!removed.empty()) {
       const int count = static_cast<int>(removed.size());
@@ -674,6 +702,13 @@ NearFieldWork& NearFieldWork::operator+=(const NearFieldWork& o) {
 
 NearFieldWork SingleLayerOperator::last_near_field_work() const {
   return work_ ? work_->last_work : NearFieldWork{};
+}
+
+bool SingleLayerOperator::search_covers(const Eigen::Matrix3Xd& targets) const {
+  const Workspace& w = *work_;
+  if (targets.cols() == 0) return true;
+  return (targets.rowwise().minCoeff() - w.search_low).minCoeff() >= 0.0 &&
+         (w.search_high - targets.rowwise().maxCoeff()).minCoeff() >= 0.0;
 }
 
 long SingleLayerOperator::neighbour_list_builds() const {

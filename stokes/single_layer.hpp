@@ -120,8 +120,10 @@ class SingleLayerOperator {
   // keeps it when an apply call comes with bitwise the same nodes and density as the last one.
   void prepare(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
   void build_workspace(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd* density) const;
-  // The cell grids of the apply calls' searches, once per preparation (Workspace::search_ready).
-  void build_search(const Eigen::Matrix3Xd& source_nodes) const;
+  // The cell grids of the apply calls' searches for targets in the box of these (once per
+  // preparation and box: Workspace::search_ready), and whether the box covers other targets.
+  void build_search(const Eigen::Matrix3Xd& source_nodes, const Eigen::Matrix3Xd& targets) const;
+  bool search_covers(const Eigen::Matrix3Xd& targets) const;
   void check_nodes(const Eigen::Matrix3Xd& source_nodes) const;
   void assemble_vertex_far_field(const Eigen::Matrix3Xd& source_nodes,
                                  Eigen::MatrixXd& k_mat) const;

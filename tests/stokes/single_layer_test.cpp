@@ -198,6 +198,28 @@ TEST(SingleLayer, ApplySelfDoesNotDependOnWhenItsNeighbourListsWereBuilt) {
   }
 }
 
+TEST(SingleLayer, ApplyToPointsSearchesAgainForTargetsOutsideTheLastOnesBox) {
+  // The searches of apply_to_points cover the box of its targets: a second call with the same
+  // sources and targets elsewhere (beyond any blending radius of the first box) must search again
+  // and give what a fresh operator gives.
+  const SurfaceMesh mesh = isotropic_prolate_spheroid(3, 3.0, Axis::z);
+  const Eigen::Matrix3Xd f = smooth_density(mesh.nodes);
+  const auto near_tip = [&](double z) {
+    Eigen::Matrix3Xd t(3, 3);
+    t.col(0) = Vec3(0.0, 0.0, z * 1.02);
+    t.col(1) = Vec3(0.1, 0.0, z * 0.97);
+    t.col(2) = Vec3(0.0, 0.12, z * 0.95);
+    return t;
+  };
+  const SingleLayerOperator shared(mesh), fresh(mesh);
+  Eigen::Matrix3Xd u_first, u_second, u_fresh;
+  shared.apply_to_points(mesh.nodes, f, near_tip(1.0), u_first);
+  shared.apply_to_points(mesh.nodes, f, near_tip(-1.0), u_second);
+  fresh.apply_to_points(mesh.nodes, f, near_tip(-1.0), u_fresh);
+  EXPECT_TRUE(u_second == u_fresh);
+  EXPECT_GT((u_first - u_second).norm(), 0.0);
+}
+
 TEST(SingleLayer, WarmedUpCallsDoNotAllocate) {
   const SurfaceMesh mesh = icosphere(2, 1.0);
   const SingleLayerOperator op(mesh);
