@@ -49,22 +49,23 @@ void NearNeighbourLists::build(const Geometry& g) {
   candidate_skin_ = (1.0 + close) * skin_;
   const double widen = 1.0 + kRoundingMargin;
   // The ball's points are searched element by element (an element's 7 points lie within its
-  // longest edge of its centroid), then node by node; cells of a quarter of the largest searched
-  // radius, scanned by for_each_run_in_ball, test about twice what the ball holds.
-  const double diameter_max = std::sqrt(g.diameter2.maxCoeff());
+  // longest edge of its centroid), then node by node, in the 27 cells of the largest searched
+  // radius around the target (fewer cells to enumerate, more items to test: cheaper here).
+  diameter_ = g.diameter2.array().sqrt().matrix();
+  const double diameter_max = diameter_.maxCoeff();
   const double ball_max = (g.rho.maxCoeff() + skin_) * widen;
-  element_grid_.build(g.centroids, (ball_max + diameter_max) / 4.0);
-  node_grid_.build(g.nodes, ball_max / 4.0);
-  const double candidate_reach =
-      (close * std::sqrt(g.diameter2.maxCoeff()) + candidate_skin_) * widen;
-  centroid_grid_.build(g.centroids, candidate_reach / 4.0);
+  element_grid_.build(g.centroids, ball_max + diameter_max);
+  node_grid_.build(g.nodes, ball_max);
+  centroid_grid_.build(g.centroids, (close * diameter_max + candidate_skin_) * widen);
   target_ball_.resize(n);
   target_candidates_.resize(n);
   const std::size_t block_count = static_cast<std::size_t>((p + kBlock - 1) / kBlock);
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     scratch_.resize(omp_get_max_threads());
-  for (ThreadScratch& s : scratch_)
+  for (ThreadScratch& s : scratch_) {
     if (s.marked.size() < block_count) s.marked.resize(block_count, 0);
+    s.blocks.reserve(block_count);  // any target may come to any thread
+  }
 #pragma omp parallel
   {
     std::vector<char>& marked = scratch_[omp_get_thread_num()].marked;
@@ -79,31 +80,20 @@ void NearNeighbourLists::build(const Geometry& g) {
         const int b = static_cast<int>(i / kBlock);
         if (!marked[b]) marked[b] = 1, blocks.push_back(b);
       };
-      const std::vector<int>& elements = element_grid_.items();
-      element_grid_.for_each_run_in_ball(x, reach + diameter_max, [&](int begin, int end) {
-        for (int k = begin; k < end; ++k) {
-          const int e = elements[k];
-          const double bound = reach + std::sqrt(g.diameter2[e]);
-          if ((g.centroids.col(e) - x).squaredNorm() >= bound * bound) continue;
-          for (int q = 0; q < 7; ++q) mark(7 * static_cast<Eigen::Index>(e) + q);
-        }
+      element_grid_.for_each_candidate(x, [&](int e) {
+        const double bound = reach + diameter_[e];
+        if ((g.centroids.col(e) - x).squaredNorm() >= bound * bound) return;
+        for (int q = 0; q < 7; ++q) mark(7 * static_cast<Eigen::Index>(e) + q);
       });
-      const std::vector<int>& nodes = node_grid_.items();
-      node_grid_.for_each_run_in_ball(x, reach, [&](int begin, int end) {
-        for (int k = begin; k < end; ++k) mark(7 * m + nodes[k]);
-      });
+      node_grid_.for_each_candidate(x, [&](int j) { mark(7 * m + j); });
       std::sort(blocks.begin(), blocks.end());
       for (int b : blocks) marked[b] = 0;
       append_runs(blocks, target_ball_[t]);
       std::vector<int>& candidates = target_candidates_[t];
       candidates.clear();
-      const std::vector<int>& near_elements = centroid_grid_.items();
-      centroid_grid_.for_each_run_in_ball(x, candidate_reach, [&](int begin, int end) {
-        for (int k = begin; k < end; ++k) {
-          const int e = near_elements[k];
-          const double limit = (close * std::sqrt(g.diameter2[e]) + candidate_skin_) * widen;
-          if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
-        }
+      centroid_grid_.for_each_candidate(x, [&](int e) {
+        const double limit = (close * diameter_[e] + candidate_skin_) * widen;
+        if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
       });
       std::sort(candidates.begin(), candidates.end());
     }

@@ -26,10 +26,11 @@ class NearNeighbourLists {
   // Points per block: a multiple of every instruction set's lanes (16 floats on AVX-512), so a
   // block's points always fall into the same lanes.
   static constexpr int kBlock = 16;
-  // The skin as a fraction of the smallest blending radius: lists reach 10 % beyond the ball
-  // (about 1.2x its points) and stay valid until nodes have moved relative to each other by a few
-  // percent of an edge.
-  static constexpr double kSkinFraction = 0.1;
+  // The skin as a fraction of the smallest blending radius: lists reach 20 % beyond the ball
+  // (about 1.4x its points) and stay valid until nodes have moved relative to each other by a
+  // third of an edge. Under the default random forcing at level 4 that is about every 20 steps;
+  // 0.2 ran the realisation faster than 0.1 and 0.3.
+  static constexpr double kSkinFraction = 0.2;
 
   struct Geometry {
     const Eigen::Matrix3Xd& nodes;      // 3 x N, the targets
@@ -70,6 +71,7 @@ class NearNeighbourLists {
   // searches' grids, each target's lists between the parallel search and the concatenation, and
   // per thread the blocks found so far.
   ElementGrid element_grid_, node_grid_, centroid_grid_;
+  Eigen::VectorXd diameter_;  // longest edges
   std::vector<std::vector<PointRange>> target_ball_;
   std::vector<std::vector<int>> target_candidates_;
   struct alignas(64) ThreadScratch {
