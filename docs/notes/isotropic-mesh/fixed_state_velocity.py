@@ -25,9 +25,10 @@ def deformed_state(model):
     return model.pack_state(x, centre, model.orientation(y)), x
 
 
-def velocity(level, mesh):
+def velocity(level, mesh, extra=""):
+    """extra: more TOML tables appended to the configuration (e.g. a [solver] table)."""
     config = cf.Config(f'[mesh]\nmembrane_level = {level}\nsphere_level = 2\n'
-                       f'membrane_mesh = "{mesh}"\n[run]\nstart = "reference"\n')
+                       f'membrane_mesh = "{mesh}"\n[run]\nstart = "reference"\n{extra}')
     model = cf.CapsuleModel(config)
     y, x = deformed_state(model)
     dydt = model.evaluate(y, (3.0, -2.0, 10.0))
