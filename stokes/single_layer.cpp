@@ -277,11 +277,11 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   w.diameter2 = longest_edge.array().square().matrix();
   const double smallest_ball = options_.near_distance * w.node_size.minCoeff();
   w.coincident_radius2 = kCoincidentPoint * smallest_ball * smallest_ball;
-  // Every element with a point inside a blending ball (|x - centroid| < rho + longest edge) lies in
-  // the 27 cells around x; every node inside it likewise.
   w.node_rho.resize(n);
   for (Eigen::Index j = 0; j < n; ++j) w.node_rho[j] = w.blend_radius(j);
   w.search_ready = false;
+  // Every element with a point inside a blending ball (|x - centroid| < rho + longest edge) lies in
+  // the 27 cells around x.
   if (!density) w.grid.build(w.centroids, w.far_blend_radius + w.h_max);
   constexpr int kPad = PointBuffer::kPad;
   w.qw.resize(7 * m);
@@ -562,7 +562,7 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     const Vec3 x = targets.col(t);
     // The blending scale follows the node nearest to the target (the target's own node for
     // apply_self; none within reach: the mesh's longest edge), so that a target on a node gets
-    // exactly apply_self's result.
+    // apply_self's result (up to rounding: the sums run in another order).
     Eigen::Index self_node = self ? t : -1;
     Eigen::Index scale_node = self_node;
     if (!self) {
@@ -639,7 +639,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
       }
     };
     // Neither close nor containing the target (its vertices lie within one diameter of the
-    // centroid) is the common case, decided first over whole vectors (close_candidates.hpp).
+    // centroid) is the common case: the Verlet list holds the few candidates; the cell search
+    // decides it over whole vectors first (close_candidates.hpp).
     if (listed) {
       const int* candidates = w.self_lists.candidates(static_cast<int>(t));
       const int candidate_count = w.self_lists.candidate_count(static_cast<int>(t));
