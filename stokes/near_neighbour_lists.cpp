@@ -38,8 +38,7 @@ bool NearNeighbourLists::covers(const Geometry& g) const {
     d2 = std::max(d2, (g.nodes.col(i) - built_nodes_.col(i) - mean).squaredNorm());
     growth = std::max(growth, g.rho[i] - built_rho_[i]);
   }
-  const double d = std::sqrt(d2);
-  return 2.0 * d + growth <= skin_ && 2.0 * d * (1.0 + std::sqrt(g.close2)) <= candidate_skin_;
+  return 2.0 * std::sqrt(d2) + growth <= skin_;
 }
 
 void NearNeighbourLists::build(const Geometry& g) {

@@ -3,13 +3,14 @@
 // for every target node t, the blocks of kBlock consecutive points of the blended point set
 // (near_field.hpp, in its fixed order: Radon's 7 points of element e at 7 e .. 7 e + 6, then the
 // nodes) that hold a point within rho_t + skin of x_t, and the elements whose centroid lies
-// within sqrt(close2) longest edges + skin. Built on one geometry, they cover a later one when
-//   2 D (1 + sqrt(close2)) + max_t (rho_t - rho_t,built) <= skin,
-//   D = max_i |(x_i - x_i,built) - (mean displacement)|:
+// within sqrt(close2) (longest edge + skin) + skin. Built on one geometry, they cover a later one
+// when
+//   2 D + max_t (rho_t - rho_t,built) <= skin,   D = max_i |(x_i - x_i,built) - (mean shift)|:
 // a common translation moves no point relative to a target; every point of the set is a convex
-// combination of its element's nodes, so relative to the mean it moved by at most D, the distance
-// from a target by at most 2 D, and an element's longest edge changed by at most 2 D.
-// The lists are supersets of what a target needs; the caller sums the ball in whole aligned
+// combination of its element's nodes, so relative to the mean it moved by at most D and its
+// distance from a target by at most 2 D; an element's longest edge changed by at most 2 D, so a
+// centroid now within sqrt(close2) longest edges was within sqrt(close2) (longest edge + 2 D) + 2
+// D. The lists are supersets of what a target needs; the caller sums the ball in whole aligned
 // blocks (points outside the ball add exact zeros) and applies its exact tests to the
 // candidates, in ascending order, so its results do not depend on when the lists were built.
 // That keeps a run bitwise the same across a resume, which rebuilds them at another time.
