@@ -52,6 +52,15 @@ void NearNeighbourLists::build(const Geometry& g) {
   // radius around the target (fewer cells to enumerate, more items to test: cheaper here).
   diameter_ = g.diameter2.array().sqrt().matrix();
   const double diameter_max = diameter_.maxCoeff();
+  // How far an element's 7 points lie from its centroid: elements that far inside the searched
+  // radius are listed without testing their points.
+  point_spread_.resize(m);
+  for (Eigen::Index e = 0; e < m; ++e) {
+    double spread2 = 0.0;
+    for (int q = 0; q < 7; ++q)
+      spread2 = std::max(spread2, (g.points.col(7 * e + q) - g.centroids.col(e)).squaredNorm());
+    point_spread_[e] = std::sqrt(spread2) * (1.0 + kRoundingMargin);
+  }
   const double ball_max = (g.rho.maxCoeff() + skin_) * widen;
   element_grid_.build(g.centroids, ball_max + diameter_max);
   node_grid_.build(g.nodes, ball_max);
@@ -74,15 +83,24 @@ void NearNeighbourLists::build(const Geometry& g) {
       const Vec3 x = g.nodes.col(t);
       const double reach = (g.rho[t] + skin_) * widen;
       blocks.clear();
-      const auto mark = [&](Eigen::Index i) {
-        if ((g.points.col(i) - x).squaredNorm() >= reach * reach) return;
+      const auto mark_block = [&](Eigen::Index i) {
         const int b = static_cast<int>(i / kBlock);
         if (!marked[b]) marked[b] = 1, blocks.push_back(b);
       };
+      const auto mark = [&](Eigen::Index i) {
+        if ((g.points.col(i) - x).squaredNorm() < reach * reach) mark_block(i);
+      };
       element_grid_.for_each_candidate(x, [&](int e) {
-        const double bound = reach + diameter_[e];
-        if ((g.centroids.col(e) - x).squaredNorm() >= bound * bound) return;
-        for (int q = 0; q < 7; ++q) mark(7 * static_cast<Eigen::Index>(e) + q);
+        const double d2 = (g.centroids.col(e) - x).squaredNorm();
+        const double outer = reach + point_spread_[e], inner = reach - point_spread_[e];
+        if (d2 >= outer * outer) return;
+        const Eigen::Index first = 7 * static_cast<Eigen::Index>(e);
+        if (inner > 0.0 && d2 < inner * inner) {  // all 7 points inside: at most two blocks
+          mark_block(first);
+          mark_block(first + 6);
+          return;
+        }
+        for (int q = 0; q < 7; ++q) mark(first + q);
       });
       node_grid_.for_each_candidate(x, [&](int j) { mark(7 * m + j); });
       std::sort(blocks.begin(), blocks.end());

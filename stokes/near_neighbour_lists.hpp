@@ -72,7 +72,8 @@ class NearNeighbourLists {
   // searches' grids, each target's lists between the parallel search and the concatenation, and
   // per thread the blocks found so far.
   ElementGrid element_grid_, node_grid_, centroid_grid_;
-  Eigen::VectorXd diameter_;  // longest edges
+  Eigen::VectorXd diameter_;      // longest edges
+  Eigen::VectorXd point_spread_;  // largest distance of an element's 7 points from its centroid
   std::vector<std::vector<PointRange>> target_ball_;
   std::vector<std::vector<int>> target_candidates_;
   struct alignas(64) ThreadScratch {
