@@ -45,7 +45,8 @@ void NearNeighbourLists::build(const Geometry& g) {
   const Eigen::Index n = g.nodes.cols(), m = g.centroids.cols(), p = g.points.cols();
   const double close = std::sqrt(g.close2);
   skin_ = kSkinFraction * g.rho.minCoeff();
-  candidate_skin_ = (1.0 + close) * skin_;
+  // Candidates reach sqrt(close2) (longest edge + skin) + skin (the header's criterion).
+  const double candidate_skin = (1.0 + close) * skin_;
   const double widen = 1.0 + kRoundingMargin;
   // The ball's points are searched element by element (an element's 7 points lie within its
   // longest edge of its centroid), then node by node, in the 27 cells of the largest searched
@@ -64,9 +65,9 @@ void NearNeighbourLists::build(const Geometry& g) {
   const double ball_max = (g.rho.maxCoeff() + skin_) * widen;
   element_grid_.build(g.centroids, ball_max + diameter_max);
   node_grid_.build(g.nodes, ball_max);
-  centroid_grid_.build(g.centroids, (close * diameter_max + candidate_skin_) * widen);
-  target_ball_.resize(n);
-  target_candidates_.resize(n);
+  centroid_grid_.build(g.centroids, (close * diameter_max + candidate_skin) * widen);
+  ball_.resize(n);
+  candidates_.resize(n);
   const std::size_t block_count = static_cast<std::size_t>((p + kBlock - 1) / kBlock);
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     scratch_.resize(omp_get_max_threads());
@@ -105,28 +106,15 @@ void NearNeighbourLists::build(const Geometry& g) {
       node_grid_.for_each_candidate(x, [&](int j) { mark(7 * m + j); });
       std::sort(blocks.begin(), blocks.end());
       for (int b : blocks) marked[b] = 0;
-      append_runs(blocks, target_ball_[t]);
-      std::vector<int>& candidates = target_candidates_[t];
+      append_runs(blocks, ball_[t]);
+      std::vector<int>& candidates = candidates_[t];
       candidates.clear();
       centroid_grid_.for_each_candidate(x, [&](int e) {
-        const double limit = (close * diameter_[e] + candidate_skin_) * widen;
+        const double limit = (close * diameter_[e] + candidate_skin) * widen;
         if ((g.centroids.col(e) - x).squaredNorm() < limit * limit) candidates.push_back(e);
       });
       std::sort(candidates.begin(), candidates.end());
     }
-  }
-  ball_start_.assign(n + 1, 0);
-  candidate_start_.assign(n + 1, 0);
-  for (Eigen::Index t = 0; t < n; ++t) {
-    ball_start_[t + 1] = ball_start_[t] + static_cast<int>(target_ball_[t].size());
-    candidate_start_[t + 1] = candidate_start_[t] + static_cast<int>(target_candidates_[t].size());
-  }
-  ball_.resize(ball_start_[n]);
-  candidates_.resize(candidate_start_[n]);
-  for (Eigen::Index t = 0; t < n; ++t) {
-    std::copy(target_ball_[t].begin(), target_ball_[t].end(), ball_.begin() + ball_start_[t]);
-    std::copy(target_candidates_[t].begin(), target_candidates_[t].end(),
-              candidates_.begin() + candidate_start_[t]);
   }
   built_nodes_ = g.nodes;
   built_rho_ = g.rho;

@@ -49,11 +49,11 @@ class NearNeighbourLists {
 
   // Target t's blocks as point ranges [16 b0, 16 b1), ascending and disjoint; their end can pass
   // the point count by up to kBlock - 1 (the caller pads the arrays with zero weights).
-  const PointRange* ball(int t) const { return ball_.data() + ball_start_[t]; }
-  int ball_count(int t) const { return ball_start_[t + 1] - ball_start_[t]; }
+  const PointRange* ball(int t) const { return ball_[t].data(); }
+  int ball_count(int t) const { return static_cast<int>(ball_[t].size()); }
   // Target t's candidate elements, ascending.
-  const int* candidates(int t) const { return candidates_.data() + candidate_start_[t]; }
-  int candidate_count(int t) const { return candidate_start_[t + 1] - candidate_start_[t]; }
+  const int* candidates(int t) const { return candidates_[t].data(); }
+  int candidate_count(int t) const { return static_cast<int>(candidates_[t].size()); }
 
   // Times build() ran (diagnostics and tests).
   long builds() const { return builds_; }
@@ -61,21 +61,18 @@ class NearNeighbourLists {
  private:
   bool built_ = false;
   long builds_ = 0;
-  double skin_ = 0.0, candidate_skin_ = 0.0;
+  double skin_ = 0.0;
   Eigen::Matrix3Xd built_nodes_;
   Eigen::VectorXd built_rho_;
-  std::vector<PointRange> ball_;
-  std::vector<int> ball_start_;
-  std::vector<int> candidates_;
-  std::vector<int> candidate_start_;
+  // per target (clear() keeps their capacity, so rebuilds on geometries seen before do not
+  // allocate)
+  std::vector<std::vector<PointRange>> ball_;
+  std::vector<std::vector<int>> candidates_;
   // Scratch of build(), kept so that rebuilds on geometries seen before do not allocate: the
-  // searches' grids, each target's lists between the parallel search and the concatenation, and
-  // per thread the blocks found so far.
+  // searches' grids and per thread the blocks found so far.
   ElementGrid element_grid_, node_grid_, centroid_grid_;
   Eigen::VectorXd diameter_;      // longest edges
   Eigen::VectorXd point_spread_;  // largest distance of an element's 7 points from its centroid
-  std::vector<std::vector<PointRange>> target_ball_;
-  std::vector<std::vector<int>> target_candidates_;
   struct alignas(64) ThreadScratch {
     std::vector<char> marked;
     std::vector<int> blocks;
