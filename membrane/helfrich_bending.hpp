@@ -15,6 +15,7 @@
 // In the continuum, with c0 = 0, the force density on the fluid is
 //   f = -delta W_b / delta x = 2 Eb (Delta_s H + 2 H (H^2 - K)) n   (n outward),
 // and the discrete F_i / A_i converges to it (docs/membrane.md gives the observed order).
+#include "mesh/node_corners.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace capsflow {
@@ -33,8 +34,9 @@ class HelfrichBending {
   // SpontaneousCurvature::reference. Throws std::invalid_argument for modulus < 0 or NaN.
   HelfrichBending(const SurfaceMesh& reference, BendingParameters params);
 
-  // Not thread-safe on one object: both use the mutable per-node scratch buffers below, so a
-  // call allocates nothing. Use one HelfrichBending per thread to evaluate concurrently.
+  // Not thread-safe on one object: both use the mutable scratch buffers below, so a call
+  // allocates nothing. Use one HelfrichBending per thread to evaluate concurrently. Each runs in
+  // parallel over triangles and nodes (OpenMP), bitwise the same for any thread count.
   double energy(const Eigen::Matrix3Xd& nodes) const;
   void add_forces(const Eigen::Matrix3Xd& nodes, Eigen::Matrix3Xd& forces) const;  // accumulates
 
@@ -44,14 +46,20 @@ class HelfrichBending {
   const BendingParameters& parameters() const { return params_; }
 
  private:
-  // Fills k_, n_ (unnormalised N_i) and area_ for the given positions.
+  // Fills nodal_ with k_i, N_i (unnormalised) and A_i for the given positions.
   void accumulate(const Eigen::Matrix3Xd& nodes) const;
+  auto k(Eigen::Index i) const { return nodal_.col(i).head<3>(); }
+  auto n(Eigen::Index i) const { return nodal_.col(i).segment<3>(3); }
+  double area(Eigen::Index i) const { return nodal_(6, i); }
 
   BendingParameters params_;
   Eigen::Matrix3Xi triangles_;
+  NodeCorners corners_;
   Eigen::VectorXd c0_;
-  mutable Eigen::Matrix3Xd k_, n_;
-  mutable Eigen::VectorXd area_;
+  // Per node: rows 0-2 k_i, 3-5 N_i, 6 A_i (add_forces overwrites them with the energy's
+  // derivatives); per corner 3 t + c: the terms gathered into them and the corner forces.
+  mutable Eigen::Matrix<double, 7, Eigen::Dynamic> nodal_, corner_terms_;
+  mutable Eigen::Matrix3Xd corner_forces_;
 };
 
 }  // namespace capsflow

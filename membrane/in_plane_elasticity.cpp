@@ -45,6 +45,7 @@ InPlaneElasticity::InPlaneElasticity(const SurfaceMesh& reference, ConstitutiveL
     inverse_metric_.col(k) << g22 / det, -g12 / det, g11 / det, 1.0 / det;
     reference_area_[k] = 0.5 * std::sqrt(det);
   }
+  corners_ = NodeCorners(triangles_, reference.node_count());  // indices checked above
 }
 
 InPlaneElasticity::Metric InPlaneElasticity::metric(const Eigen::Matrix3Xd& nodes,
@@ -76,13 +77,14 @@ double InPlaneElasticity::energy(const Eigen::Matrix3Xd& nodes) const {
 }
 
 void InPlaneElasticity::add_forces(const Eigen::Matrix3Xd& nodes, Eigen::Matrix3Xd& forces) const {
+  corner_forces_.resize(3, 3 * triangles_.cols());
   std::visit(
       [&](const auto& p) {
+#pragma omp parallel for schedule(static)
         for (Eigen::Index k = 0; k < triangles_.cols(); ++k) {
-          const int i0 = triangles_(0, k), i1 = triangles_(1, k), i2 = triangles_(2, k);
-          const auto x0 = nodes.col(i0);
-          const Vec3 e1 = nodes.col(i1) - x0;
-          const Vec3 e2 = nodes.col(i2) - x0;
+          const auto x0 = nodes.col(triangles_(0, k));
+          const Vec3 e1 = nodes.col(triangles_(1, k)) - x0;
+          const Vec3 e2 = nodes.col(triangles_(2, k)) - x0;
           const auto gi = inverse_metric_.col(k);
           const double g11 = e1.squaredNorm(), g12 = e1.dot(e2), g22 = e2.squaredNorm();
           const double trace = gi[0] * g11 + 2.0 * gi[1] * g12 + gi[2] * g22;
@@ -96,12 +98,13 @@ void InPlaneElasticity::add_forces(const Eigen::Matrix3Xd& nodes, Eigen::Matrix3
           const double c = -2.0 * reference_area_[k];
           const Vec3 f1 = c * (s11 * e1 + s12 * e2);
           const Vec3 f2 = c * (s12 * e1 + s22 * e2);
-          forces.col(i1) += f1;
-          forces.col(i2) += f2;
-          forces.col(i0) -= f1 + f2;
+          corner_forces_.col(3 * k) = -(f1 + f2);
+          corner_forces_.col(3 * k + 1) = f1;
+          corner_forces_.col(3 * k + 2) = f2;
         }
       },
       law_);
+  corners_.gather_add(corner_forces_, forces);
 }
 
 void InPlaneElasticity::principal_stretches(const Eigen::Matrix3Xd& nodes,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "membrane/constitutive_law.hpp"
+#include "mesh/node_corners.hpp"
 #include "mesh/surface_mesh.hpp"
 
 namespace capsflow {
@@ -28,7 +29,8 @@ class InPlaneElasticity {
   InPlaneElasticity(const SurfaceMesh& reference, ConstitutiveLaw law);
 
   double energy(const Eigen::Matrix3Xd& nodes) const;
-  // Accumulates -dE/dx into forces (3 x N, not cleared).
+  // Accumulates -dE/dx into forces (3 x N, not cleared), in parallel over elements and then nodes;
+  // bitwise the same for any thread count. Not thread-safe on one object (scratch below).
   void add_forces(const Eigen::Matrix3Xd& nodes, Eigen::Matrix3Xd& forces) const;
 
   // Principal stretches (l1 >= l2) of every element, 2 x M.
@@ -52,6 +54,8 @@ class InPlaneElasticity {
   // Per element: G^11, G^12, G^22 (inverse reference metric) and 1 / det G.
   Eigen::Matrix4Xd inverse_metric_;
   Eigen::VectorXd reference_area_;
+  NodeCorners corners_;
+  mutable Eigen::Matrix3Xd corner_forces_;  // per corner 3 t + c, scratch of add_forces
 };
 
 }  // namespace capsflow

@@ -6,6 +6,7 @@ add_library(capsflow_mesh
   geometry.cpp
   mesh_quality.cpp
   topology.cpp
+  node_corners.cpp
   mesh_io.cpp
   consistent_density.cpp
   point_surface_distance.cpp)

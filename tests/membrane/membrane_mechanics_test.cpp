@@ -1,6 +1,7 @@
 #include "membrane/membrane_mechanics.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <chrono>
 #include <iostream>
@@ -61,6 +62,26 @@ TEST(MembraneMechanics, WithSpringsAddsTheSpringForcesAndSphereLoad) {
   EXPECT_LT((total - membrane).cwiseAbs().maxCoeff(), 1e-14 * membrane.cwiseAbs().maxCoeff());
   EXPECT_EQ(sf, sf2);
   EXPECT_EQ(st, st2);
+}
+
+// The forces run in parallel over elements and nodes but gather each node's terms in one fixed
+// order (NodeCorners), so the thread count does not change a bit.
+TEST(MembraneMechanics, ForcesAreBitwiseTheSameForAnyThreadCount) {
+  const SurfaceMesh ref = prolate_spheroid(3, 3.0, Axis::z);
+  const MembraneMechanics mech(ref, paper_parameters());
+  const Eigen::Matrix3Xd x = testing::perturbed(ref.nodes, 0.03);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  Eigen::Matrix3Xd serial;
+  mech.forces(x, serial);
+  for (int count : {2, 3}) {
+    omp_set_num_threads(count);
+    Eigen::Matrix3Xd parallel;
+    mech.forces(x, parallel);
+    EXPECT_EQ((parallel - serial).cwiseAbs().maxCoeff(), 0.0) << count << " threads";
+  }
+  omp_set_num_threads(threads);
+  EXPECT_GT(serial.cwiseAbs().maxCoeff(), 0.0);
 }
 
 // Time of one force call at level 4 (2,562 nodes, 5,120 triangles), the paper's membrane. The
