@@ -22,10 +22,9 @@ class NodeCorners {
   int corner(int k) const { return corner_[k]; }
 
   // sum[:, i] += terms[:, corner] over node i's corners in ascending triangle order, in
-  // parallel over nodes; terms is R x 3M (column 3 t + c), sum R x N.
-  template <int R>
-  void gather_add(const Eigen::Matrix<double, R, Eigen::Dynamic>& terms,
-                  Eigen::Matrix<double, R, Eigen::Dynamic>& sum) const {
+  // parallel over nodes; terms is R x 3M (column 3 t + c), sum R x N (matrices or maps).
+  template <class Terms, class Sum>
+  void gather_add(const Terms& terms, Sum& sum) const {
     const Eigen::Index n = node_count();
 #pragma omp parallel for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i)

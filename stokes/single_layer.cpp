@@ -212,6 +212,7 @@ SingleLayerOperator::SingleLayerOperator(const SurfaceMesh& source, SingleLayerO
   if (triangles_.minCoeff() < 0 || triangles_.maxCoeff() >= node_count_)
     throw MeshError("SingleLayerOperator: triangle node index outside [0, " +
                     std::to_string(node_count_ - 1) + "]");
+  corners_ = NodeCorners(triangles_, node_count_);
 }
 
 SingleLayerOperator::~SingleLayerOperator() = default;
@@ -270,14 +271,19 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
     throw MeshError("SingleLayerOperator: degenerate or non-finite surface (longest edge " +
                     std::to_string(w.h_max) + ")");
   w.far_blend_radius = options_.near_distance * w.h_max;
-  w.node_size.setZero(n);
-  for (Eigen::Index e = 0; e < m; ++e)
-    for (int k = 0; k < 3; ++k)
-      w.node_size[triangles_(k, e)] = std::max(w.node_size[triangles_(k, e)], longest_edge[e]);
+  w.node_size.resize(n);
+#pragma omp parallel for schedule(static)
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double size = 0.0;
+    for (int k = corners_.begin(j); k < corners_.end(j); ++k)
+      size = std::max(size, longest_edge[corners_.corner(k) / 3]);
+    w.node_size[j] = size;
+  }
   w.diameter2 = longest_edge.array().square().matrix();
   const double smallest_ball = options_.near_distance * w.node_size.minCoeff();
   w.coincident_radius2 = kCoincidentPoint * smallest_ball * smallest_ball;
   w.node_rho.resize(n);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index j = 0; j < n; ++j) w.node_rho[j] = w.blend_radius(j);
   w.search_ready = false;
   // Every element with a point inside a blending ball (|x - centroid| < rho + longest edge) lies in
@@ -317,14 +323,17 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
       w.qfz[i] = w.qw[i] * f.z();
     }
   }
-  for (Eigen::Index e = 0; e < m; ++e)
-    for (int k = 0; k < 3; ++k) w.nodal_area[triangles_(k, e)] += w.corner_weight(k, e);
+  // corner_weight (k, e) is corner 3 e + k; gathered in ascending e, as a serial scatter would.
+  Eigen::Map<Eigen::RowVectorXd> nodal_area(w.nodal_area.data(), n);
+  corners_.gather_add(Eigen::Map<const Eigen::RowVectorXd>(w.corner_weight.data(), 3 * m),
+                      nodal_area);
   w.sx.resize(n);
   w.sy.resize(n);
   w.sz.resize(n);
   w.wx.resize(n);
   w.wy.resize(n);
   w.wz.resize(n);
+#pragma omp parallel for schedule(static)
   for (Eigen::Index j = 0; j < n; ++j) {
     w.sx[j] = nodes(0, j);
     w.sy[j] = nodes(1, j);

@@ -34,6 +34,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "mesh/node_corners.hpp"
 #include "mesh/surface_mesh.hpp"
 #include "stokes/element_integrals.hpp"
 #include "stokes/far_field.hpp"
@@ -135,6 +136,7 @@ class SingleLayerOperator {
 
   Eigen::Index node_count_ = 0;
   Eigen::Matrix3Xi triangles_;
+  NodeCorners corners_;  // per-node sums over elements in a fixed order (build_workspace)
   SingleLayerOptions options_;
   std::unique_ptr<Workspace> work_;
 };
