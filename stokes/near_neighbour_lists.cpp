@@ -27,16 +27,16 @@ void append_runs(const std::vector<int>& blocks, std::vector<PointRange>& runs) 
 
 }  // namespace
 
-bool NearNeighbourLists::covers(const Geometry& g) const {
-  const Eigen::Index n = g.nodes.cols();
+bool NearNeighbourLists::covers(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rho) const {
+  const Eigen::Index n = nodes.cols();
   if (!built_ || n != built_nodes_.cols()) return false;
   Vec3 mean = Vec3::Zero();
-  for (Eigen::Index i = 0; i < n; ++i) mean += g.nodes.col(i) - built_nodes_.col(i);
+  for (Eigen::Index i = 0; i < n; ++i) mean += nodes.col(i) - built_nodes_.col(i);
   mean /= static_cast<double>(n);
   double d2 = 0.0, growth = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    d2 = std::max(d2, (g.nodes.col(i) - built_nodes_.col(i) - mean).squaredNorm());
-    growth = std::max(growth, g.rho[i] - built_rho_[i]);
+    d2 = std::max(d2, (nodes.col(i) - built_nodes_.col(i) - mean).squaredNorm());
+    growth = std::max(growth, rho[i] - built_rho_[i]);
   }
   return 2.0 * std::sqrt(d2) + growth <= skin_;
 }

@@ -42,8 +42,9 @@ class NearNeighbourLists {
     double close2;                      // the candidates' squared distance in longest edges
   };
 
-  // Whether the lists were built and still cover this geometry (the criterion above). O(N).
-  bool covers(const Geometry& g) const;
+  // Whether the lists were built and still cover nodes with blending radii rho (the criterion
+  // above; the lists' other geometry follows from the nodes). O(N).
+  bool covers(const Eigen::Matrix3Xd& nodes, const Eigen::VectorXd& rho) const;
   // Rebuilds the lists on g, in parallel over targets; keeps the buffers' capacity.
   void build(const Geometry& g);
 

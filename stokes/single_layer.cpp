@@ -82,8 +82,8 @@ void SingleLayerOptions::validate() const {
 }
 
 // Geometry-dependent scratch, rebuilt whenever the sources change (prepare); buffers only grow.
-// Its per-element and per-point loops run in parallel (each writes its own entries); the per-node
-// sums over elements stay serial, in element order, so results do not depend on the thread count.
+// Its loops run in parallel (each writes its own entries; the per-node sums over elements gather
+// in element order, NodeCorners), so results do not depend on the thread count.
 struct SingleLayerOperator::Workspace {
   std::vector<double> sx, sy, sz, wx, wy, wz;  // sources (nodes) and weights A_j f_j
   std::vector<double> tx, ty, tz, ux, uy, uz;  // targets and far-field sums
@@ -132,19 +132,20 @@ struct SingleLayerOperator::Workspace {
   // padded by one vector. A target scans the cells its own ball r < rho reaches
   // (for_each_run_in_ball), so targets with small elements (the spheroid's poles) do not scan the
   // largest elements' ball, and none scans the corners of its bounding block.
-  Eigen::Matrix3Xd near_points;
   ElementGrid point_grid;
   std::vector<double> px, py, pz, pfx, pfy, pfz;
-  // apply_self on flat elements: the blended point set in its fixed order (near_points), padded
+  // apply_self on flat elements: the blended point set in its fixed order (blended_point), padded
   // with zero weights to whole blocks, summed over each node's Verlet list
-  // (near_neighbour_lists.hpp), which is rebuilt only when the nodes have moved beyond its skin.
+  // (near_neighbour_lists.hpp), which is rebuilt only when the nodes have moved beyond its skin;
+  // in double (bx ..) or, for solver.precision = "mixed", rounded to float (mixed_blocks, whose
+  // first 7 M points are also the removed 7-point parts: a point's part removed again is the very
+  // float term the ball sum added). near_points: the positions, filled for a list build.
   std::vector<double> bx, by, bz, bfx, bfy, bfz;
   std::array<std::vector<float>, 6> mixed_blocks;
+  Eigen::Matrix3Xd near_points;
   NearNeighbourLists self_lists;
-  // solver.precision = "mixed": the blended point set and the 7-point parts rounded to float, so
-  // that a point's part removed again is the very float term the ball sum added
-  std::array<std::vector<float>, 6> mixed_points, mixed_seven_points;
-  std::vector<float> mixed_scratch;  // float sources of the mixed-precision far field
+  std::array<std::vector<float>, 6> mixed_points;  // px .. rounded to float
+  std::vector<float> mixed_scratch;                // float sources of the mixed-precision far field
   // per OpenMP thread: the adaptive quadrature of one target's close elements (near_field.hpp)
   std::vector<PointBuffer> close_points;  // curved elements' points
   std::vector<PieceBuffer> close_pieces;  // flat elements' pieces
@@ -177,6 +178,25 @@ struct SingleLayerOperator::Workspace {
   // sphere's), and the second call reuses the first's preparation.
   Eigen::Matrix3Xd prepared_nodes, prepared_density;
   bool prepared_for_apply = false;
+
+  // Point i of the blended point set (near_field.hpp's fixed order): Radon's 7 points of element e
+  // at 7 e + q with w_q A_e f(y_q), then node j at 7 M + j with -A_j f_j; past its end (block
+  // padding) point 0 with zero weight. out: x, y, z, fx, fy, fz.
+  void blended_point(Eigen::Index i, double out[6]) const {
+    const Eigen::Index seven = static_cast<Eigen::Index>(qw.size());
+    const Eigen::Index count = seven + static_cast<Eigen::Index>(sx.size());
+    if (i < seven) {
+      out[0] = qx[i], out[1] = qy[i], out[2] = qz[i];
+      out[3] = qfx[i], out[4] = qfy[i], out[5] = qfz[i];
+    } else if (i < count) {
+      const Eigen::Index j = i - seven;
+      out[0] = sx[j], out[1] = sy[j], out[2] = sz[j];
+      out[3] = -wx[j], out[4] = -wy[j], out[5] = -wz[j];
+    } else {
+      out[0] = qx[0], out[1] = qy[0], out[2] = qz[0];
+      out[3] = out[4] = out[5] = 0.0;
+    }
+  }
 
   // The far field's point sources: the nodes with A_j f_j (vertex rule) on flat elements; on
   // curved ones the elements' 7 points with w_q dS f(y_q), because the vertex rule on a curved
@@ -348,28 +368,35 @@ void SingleLayerOperator::build_workspace(const Eigen::Matrix3Xd& nodes,
   // Curved elements: the far field already is the 7-point rule, so its local part needs no
   // correction beyond the close elements' (evaluate).
   if (sphere) return;
-  // The blended point set of the apply calls: the elements' 7 points with w_q A_e f(y_q) and the
-  // nodes with -A_j f_j.
-  const Eigen::Index p_count = 7 * m + n;
-  w.near_points.resize(3, p_count);
-#pragma omp parallel for schedule(static)
-  for (Eigen::Index i = 0; i < 7 * m; ++i) w.near_points.col(i) = Vec3(w.qx[i], w.qy[i], w.qz[i]);
-  w.near_points.rightCols(n) = nodes;
-  const Eigen::Index padded = (p_count + NearNeighbourLists::kBlock - 1) /
+  // The blended point set of the apply calls, in blocks for apply_self's lists, in the precision of
+  // its sums (the double values rounded: the same floats as rounding the double blocks).
+  const Eigen::Index padded = (7 * m + n + NearNeighbourLists::kBlock - 1) /
                               NearNeighbourLists::kBlock * NearNeighbourLists::kBlock;
-  for (auto* v : {&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}) v->resize(padded);
+  const bool mixed = options_.precision == FarFieldPrecision::mixed;
+  std::array<double*, 6> to_double{};
+  std::array<float*, 6> to_float{};
+  for (int c = 0; c < 6; ++c) {
+    if (mixed) {
+      w.mixed_blocks[c].resize(static_cast<std::size_t>(padded + kMixedPointPad));
+      std::fill(w.mixed_blocks[c].begin() + padded, w.mixed_blocks[c].end(), 0.0f);
+      to_float[c] = w.mixed_blocks[c].data();
+    } else {
+      std::vector<double>& v = *std::array{&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}[c];
+      v.resize(padded);
+      to_double[c] = v.data();
+    }
+  }
 #pragma omp parallel for schedule(static)
   for (Eigen::Index i = 0; i < padded; ++i) {
-    const Eigen::Index k = i < p_count ? i : 0;
-    w.bx[i] = w.near_points(0, k), w.by[i] = w.near_points(1, k), w.bz[i] = w.near_points(2, k);
-    const bool node = i >= 7 * m && i < p_count;
-    w.bfx[i] = i < 7 * m ? w.qfx[i] : node ? -w.wx[i - 7 * m] : 0.0;
-    w.bfy[i] = i < 7 * m ? w.qfy[i] : node ? -w.wy[i - 7 * m] : 0.0;
-    w.bfz[i] = i < 7 * m ? w.qfz[i] : node ? -w.wz[i - 7 * m] : 0.0;
+    double point[6];
+    w.blended_point(i, point);
+    for (int c = 0; c < 6; ++c) {
+      if (mixed)
+        to_float[c][i] = static_cast<float>(point[c]);
+      else
+        to_double[c][i] = point[c];
+    }
   }
-  if (options_.precision != FarFieldPrecision::mixed) return;
-  round_to_float({&w.bx, &w.by, &w.bz, &w.bfx, &w.bfy, &w.bfz}, padded, w.mixed_blocks);
-  round_to_float({&w.qx, &w.qy, &w.qz, &w.qfx, &w.qfy, &w.qfz}, 7 * m, w.mixed_seven_points);
 }
 
 void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes,
@@ -408,17 +435,30 @@ void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes,
   w.search_ready = true;
   if (w.sphere) return;
   // The blended point set near the box, sorted by cells of size rho_max / kPointCellsPerRadius.
-  select(w.near_points, reach, w.search_points, w.search_positions);
+  w.search_points.clear();
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(w.qw.size() + w.sx.size()); ++i) {
+    double point[6];
+    w.blended_point(i, point);
+    if (within(Vec3(point[0], point[1], point[2]), reach))
+      w.search_points.push_back(static_cast<int>(i));
+  }
   const Eigen::Index p_count = static_cast<Eigen::Index>(w.search_points.size());
+  w.search_positions.resize(3, p_count);
+  std::vector<double>* to[6] = {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz};
+  for (auto* v : to) v->resize(p_count + PointBuffer::kPad);
+  for (Eigen::Index k = 0; k < p_count; ++k) {
+    double point[6];
+    w.blended_point(w.search_points[k], point);
+    w.search_positions.col(k) = Vec3(point[0], point[1], point[2]);
+  }
   constexpr int kPad = PointBuffer::kPad;
   w.point_grid.build(w.search_positions, w.far_blend_radius / kPointCellsPerRadius);
-  for (auto* v : {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz}) v->resize(p_count + kPad);
   const std::vector<int>& order = w.point_grid.items();
 #pragma omp parallel for schedule(static)
   for (Eigen::Index k = 0; k < p_count; ++k) {
-    const Eigen::Index i = w.search_points[order[k]];
-    w.px[k] = w.bx[i], w.py[k] = w.by[i], w.pz[k] = w.bz[i];
-    w.pfx[k] = w.bfx[i], w.pfy[k] = w.bfy[i], w.pfz[k] = w.bfz[i];
+    double point[6];
+    w.blended_point(w.search_points[order[k]], point);
+    for (int c = 0; c < 6; ++c) (*to[c])[k] = point[c];
   }
   for (Eigen::Index k = p_count; k < p_count + kPad; ++k) {
     w.px[k] = p_count > 0 ? w.px[0] : 0.0, w.py[k] = p_count > 0 ? w.py[0] : 0.0,
@@ -510,9 +550,18 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   // nodes); the other calls search the cell grids.
   const bool listed = self && !w.sphere;
   if (listed) {
-    const NearNeighbourLists::Geometry geometry{source_nodes, w.node_rho,  w.near_points,
-                                                w.centroids,  w.diameter2, close2};
-    if (!w.self_lists.covers(geometry)) w.self_lists.build(geometry);
+    if (!w.self_lists.covers(source_nodes, w.node_rho)) {
+      const Eigen::Index p_count = static_cast<Eigen::Index>(w.qw.size() + w.sx.size());
+      w.near_points.resize(3, p_count);
+#pragma omp parallel for schedule(static)
+      for (Eigen::Index i = 0; i < p_count; ++i) {
+        double point[6];
+        w.blended_point(i, point);
+        w.near_points.col(i) = Vec3(point[0], point[1], point[2]);
+      }
+      w.self_lists.build(
+          {source_nodes, w.node_rho, w.near_points, w.centroids, w.diameter2, close2});
+    }
   } else if (!w.search_ready || !search_covers(targets)) {
     build_search(source_nodes, targets);
   }
@@ -562,7 +611,6 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
   // (near_field.hpp); the accurate integrals stay double.
   const bool mixed = options_.precision == FarFieldPrecision::mixed && !w.sphere;
   const BlendedPointsMixed mixed_points = mixed_view(w.mixed_points),
-                           mixed_seven_points = mixed_view(w.mixed_seven_points),
                            mixed_blocks = mixed_view(w.mixed_blocks);
   const BlendedPoints blocks{w.bx.data(),  w.by.data(),  w.bz.data(),
                              w.bfx.data(), w.bfy.data(), w.bfz.data()};
@@ -676,8 +724,8 @@ void SingleLayerOperator::evaluate(const Eigen::Matrix3Xd& source_nodes,
     if (!removed.empty()) {
       const int count = static_cast<int>(removed.size());
       const std::array<double, 3> part =
-          mixed ? blended_point_sum_mixed(mixed_seven_points, removed.data(), count, x.x(), x.y(),
-                                          x.z(), inv_rho2)
+          mixed ? blended_point_sum_mixed(mixed_blocks, removed.data(), count, x.x(), x.y(), x.z(),
+                                          inv_rho2)
                 : blended_point_sum(seven_points, removed.data(), count, x.x(), x.y(), x.z(),
                                     inv_rho2);
       acc -= Vec3(part[0], part[1], part[2]);

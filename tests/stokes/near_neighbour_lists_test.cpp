@@ -29,6 +29,10 @@ struct MeshGeometry {
   }
 };
 
+bool covers(const NearNeighbourLists& lists, const MeshGeometry& g) {
+  return lists.covers(g.nodes, g.rho);
+}
+
 MeshGeometry geometry_of(const SurfaceMesh& mesh) {
   const Eigen::Index n = mesh.node_count(), m = mesh.triangle_count();
   MeshGeometry g;
@@ -85,10 +89,10 @@ TEST(NearNeighbourLists, HoldEveryPointAndCandidateWithinTheSkin) {
   const SurfaceMesh mesh = isotropic_prolate_spheroid(2, 3.0, Axis::z);
   const MeshGeometry g = geometry_of(mesh);
   NearNeighbourLists lists;
-  EXPECT_FALSE(lists.covers(g.view()));
+  EXPECT_FALSE(covers(lists, g));
   lists.build(g.view());
   EXPECT_EQ(lists.builds(), 1);
-  EXPECT_TRUE(lists.covers(g.view()));
+  EXPECT_TRUE(covers(lists, g));
   const double skin = NearNeighbourLists::kSkinFraction * g.rho.minCoeff();
   EXPECT_EQ(missing(lists, g, skin * (1.0 - 1e-9)), 0);
   for (Eigen::Index t = 0; t < g.nodes.cols(); ++t)
@@ -107,7 +111,7 @@ TEST(NearNeighbourLists, CoverTranslatedAndSlightlyDeformedNodesButNotMore) {
 
   SurfaceMesh translated = mesh;
   translated.nodes.colwise() += Vec3(5.0, -3.0, 2.0);
-  EXPECT_TRUE(lists.covers(geometry_of(translated).view()));
+  EXPECT_TRUE(covers(lists, geometry_of(translated)));
 
   // A smooth shear whose relative displacements use most of the skin: still covered, and then the
   // current balls and candidates are inside the lists.
@@ -121,10 +125,10 @@ TEST(NearNeighbourLists, CoverTranslatedAndSlightlyDeformedNodesButNotMore) {
   };
   const double small = 0.1 * skin;
   const MeshGeometry deformed = geometry_of(sheared(small));
-  ASSERT_TRUE(lists.covers(deformed.view()));
+  ASSERT_TRUE(covers(lists, deformed));
   EXPECT_EQ(missing(lists, deformed, 0.0), 0);
 
-  EXPECT_FALSE(lists.covers(geometry_of(sheared(10.0 * skin)).view()));
+  EXPECT_FALSE(covers(lists, geometry_of(sheared(10.0 * skin))));
 }
 
 }  // namespace
