@@ -184,8 +184,10 @@ HWY_EXPORT(RangeMixed);
 
 namespace {
 // Targets per OpenMP work item: a multiple of every target's tile (32 on AVX-512), so that the
-// tiles, and with them every result, are the same for any thread count.
-constexpr std::ptrdiff_t kWorkItem = 64;
+// tiles, and with them every result, are the same for any thread count. Small and handed out
+// dynamically, so that two threads finish together (41 static items of 64 at level 4 left one
+// thread 5 % idle).
+constexpr std::ptrdiff_t kWorkItem = 32;
 }  // namespace
 
 void stokeslet_point_sum_range(const PointStokesletSources& sources, const double* tx,
@@ -199,7 +201,7 @@ void stokeslet_point_sum(const PointStokesletSources& sources, const double* tx,
                          double* uz) {
   const std::ptrdiff_t tile = kWorkItem;
   const std::ptrdiff_t tiles = (target_count + tile - 1) / tile;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (std::ptrdiff_t k = 0; k < tiles; ++k) {
     const std::ptrdiff_t begin = k * tile;
     stokeslet_point_sum_range(sources, tx, ty, tz, begin, std::min(target_count, begin + tile), ux,
@@ -220,7 +222,7 @@ void stokeslet_point_sum_mixed(const PointStokesletSources& sources, const doubl
     f[c] = out;
   }
   const std::ptrdiff_t tiles = (target_count + kWorkItem - 1) / kWorkItem;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (std::ptrdiff_t k = 0; k < tiles; ++k) {
     const std::ptrdiff_t begin = k * kWorkItem;
     HWY_DYNAMIC_DISPATCH(RangeMixed)

@@ -119,6 +119,7 @@ struct SingleLayerOperator::Workspace {
   // (indices) within reach of it, which the grids below hold in their cells.
   Vec3 search_low = Vec3::Zero(), search_high = Vec3::Zero();
   std::vector<int> search_nodes, search_elements, search_points;
+  std::vector<char> search_flags;  // scratch of the selection
   Eigen::Matrix3Xd search_positions;
   ElementGrid node_grid;  // nodes, cell size rho
   // apply calls: element centroids with cell size max(1, subdivision_ratio) h_max / 2 (a target
@@ -413,17 +414,27 @@ void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes,
            ((y - w.search_high).array() <= margin).all();
   };
   const double reach = w.far_blend_radius * (1.0 + 1e-12);
-  const auto select = [&](const Eigen::Matrix3Xd& positions, double margin,
+  // subset: the indices i < count whose position(i) lies within margin of the box, ascending;
+  // selected: their positions. The test runs in parallel, the compaction in order.
+  const auto select = [&](Eigen::Index count, const auto& position, double margin,
                           std::vector<int>& subset, Eigen::Matrix3Xd& selected) {
+    w.search_flags.resize(static_cast<std::size_t>(count));
+#pragma omp parallel for schedule(static)
+    for (Eigen::Index i = 0; i < count; ++i) w.search_flags[i] = within(position(i), margin);
     subset.clear();
-    for (Eigen::Index i = 0; i < positions.cols(); ++i)
-      if (within(positions.col(i), margin)) subset.push_back(static_cast<int>(i));
+    for (Eigen::Index i = 0; i < count; ++i)
+      if (w.search_flags[i]) subset.push_back(static_cast<int>(i));
     selected.resize(3, static_cast<Eigen::Index>(subset.size()));
-    for (std::size_t k = 0; k < subset.size(); ++k) selected.col(k) = positions.col(subset[k]);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < subset.size(); ++k) selected.col(k) = position(subset[k]);
   };
-  select(nodes, reach, w.search_nodes, w.search_positions);
+  const auto column = [](const Eigen::Matrix3Xd& positions) {
+    return [&positions](Eigen::Index i) -> Vec3 { return positions.col(i); };
+  };
+  select(nodes.cols(), column(nodes), reach, w.search_nodes, w.search_positions);
   w.node_grid.build(w.search_positions, w.far_blend_radius);
-  select(w.centroids, ratio * w.h_max * (1.0 + 1e-12), w.search_elements, w.search_positions);
+  select(w.centroids.cols(), column(w.centroids), ratio * w.h_max * (1.0 + 1e-12),
+         w.search_elements, w.search_positions);
   w.close_grid.build(w.search_positions, 0.5 * ratio * w.h_max);
   const Eigen::Index m_near = static_cast<Eigen::Index>(w.search_elements.size());
   for (auto* v : {&w.cx, &w.cy, &w.cz, &w.cdiam2}) v->resize(m_near + kCloseCandidatePad, 0.0);
@@ -435,22 +446,16 @@ void SingleLayerOperator::build_search(const Eigen::Matrix3Xd& nodes,
   w.search_ready = true;
   if (w.sphere) return;
   // The blended point set near the box, sorted by cells of size rho_max / kPointCellsPerRadius.
-  w.search_points.clear();
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(w.qw.size() + w.sx.size()); ++i) {
+  const auto blended_position = [&w](Eigen::Index i) {
     double point[6];
     w.blended_point(i, point);
-    if (within(Vec3(point[0], point[1], point[2]), reach))
-      w.search_points.push_back(static_cast<int>(i));
-  }
+    return Vec3(point[0], point[1], point[2]);
+  };
+  select(static_cast<Eigen::Index>(w.qw.size() + w.sx.size()), blended_position, reach,
+         w.search_points, w.search_positions);
   const Eigen::Index p_count = static_cast<Eigen::Index>(w.search_points.size());
-  w.search_positions.resize(3, p_count);
   std::vector<double>* to[6] = {&w.px, &w.py, &w.pz, &w.pfx, &w.pfy, &w.pfz};
   for (auto* v : to) v->resize(p_count + PointBuffer::kPad);
-  for (Eigen::Index k = 0; k < p_count; ++k) {
-    double point[6];
-    w.blended_point(w.search_points[k], point);
-    w.search_positions.col(k) = Vec3(point[0], point[1], point[2]);
-  }
   constexpr int kPad = PointBuffer::kPad;
   w.point_grid.build(w.search_positions, w.far_blend_radius / kPointCellsPerRadius);
   const std::vector<int>& order = w.point_grid.items();
