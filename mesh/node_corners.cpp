@@ -1,17 +1,18 @@
 #include "mesh/node_corners.hpp"
 
+#include <utility>
+
+#include "mesh/compressed_rows.hpp"
+
 namespace capsflow {
 
-NodeCorners::NodeCorners(const Eigen::Matrix3Xi& triangles, Eigen::Index node_count)
-    : offset_(static_cast<std::size_t>(node_count) + 1, 0),
-      corner_(3 * static_cast<std::size_t>(triangles.cols())) {
+NodeCorners::NodeCorners(const Eigen::Matrix3Xi& triangles, Eigen::Index node_count) {
+  // Pairs in ascending triangle order, so each node's corners come out ascending.
+  std::vector<std::pair<int, int>> pairs;
+  pairs.reserve(3 * static_cast<std::size_t>(triangles.cols()));
   for (Eigen::Index t = 0; t < triangles.cols(); ++t)
-    for (int c = 0; c < 3; ++c) ++offset_[triangles(c, t) + 1];
-  for (Eigen::Index i = 0; i < node_count; ++i) offset_[i + 1] += offset_[i];
-  std::vector<int> next(offset_.begin(), offset_.end() - 1);
-  // Triangles in ascending order, so each node's corners come out ascending.
-  for (Eigen::Index t = 0; t < triangles.cols(); ++t)
-    for (int c = 0; c < 3; ++c) corner_[next[triangles(c, t)]++] = static_cast<int>(3 * t + c);
+    for (int c = 0; c < 3; ++c) pairs.emplace_back(triangles(c, t), static_cast<int>(3 * t + c));
+  compress_rows(pairs, static_cast<int>(node_count), offset_, corner_);
 }
 
 }  // namespace capsflow

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "mesh/compressed_rows.hpp"
 #include "mesh/geometry.hpp"
 #include "mesh/mesh_error.hpp"
 
@@ -15,17 +16,6 @@ namespace {
 
 std::string edge_name(int a, int b) {
   return "edge (" + std::to_string(a) + ", " + std::to_string(b) + ")";
-}
-
-// Compressed rows from (row, value) pairs; values within a row keep their order of appearance.
-void compress(const std::vector<std::pair<int, int>>& pairs, int rows, std::vector<int>& offsets,
-              std::vector<int>& values) {
-  offsets.assign(rows + 1, 0);
-  for (const auto& [r, v] : pairs) ++offsets[r + 1];
-  for (int r = 0; r < rows; ++r) offsets[r + 1] += offsets[r];
-  values.assign(pairs.size(), 0);
-  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
-  for (const auto& [r, v] : pairs) values[fill[r]++] = v;
 }
 
 // The triangles around a manifold node form one closed fan; walk it and check it covers them all.
@@ -102,8 +92,8 @@ MeshTopology build_topology(const SurfaceMesh& mesh) {
     node_nbr.emplace_back(row[0], row[1]);
     node_nbr.emplace_back(row[1], row[0]);
   }
-  compress(node_tri, n, topo.node_triangle_offsets, topo.node_triangles);
-  compress(node_nbr, n, topo.node_neighbour_offsets, topo.node_neighbours);
+  compress_rows(node_tri, n, topo.node_triangle_offsets, topo.node_triangles);
+  compress_rows(node_nbr, n, topo.node_neighbour_offsets, topo.node_neighbours);
   for (int i = 0; i < n; ++i) {
     const int begin = topo.node_triangle_offsets[i];
     check_single_fan(mesh, i, topo.node_triangles.data() + begin,
