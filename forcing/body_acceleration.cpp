@@ -6,8 +6,9 @@
 namespace capsflow {
 
 BodyAcceleration::BodyAcceleration(const ForcingParameters& forcing, double gravity,
-                                   std::uint64_t seed, std::uint64_t realization, double dt)
-    : forcing_(forcing), gravity_(gravity), dt_(dt) {
+                                   std::uint64_t seed, std::uint64_t realization, double dt,
+                                   WithinStep within_step)
+    : forcing_(forcing), gravity_(gravity), dt_(dt), within_step_(within_step) {
   if (const auto* random = std::get_if<RandomForcing>(&forcing_)) {
     noise_.emplace(seed, realization, dt, random->tau);
   }
@@ -35,6 +36,22 @@ Eigen::Vector3d BodyAcceleration::alpha(std::int64_t step, double fraction) {
 
 Eigen::Vector3d BodyAcceleration::total(std::int64_t step, double fraction) {
   return Eigen::Vector3d(0.0, 0.0, -gravity_) + alpha(step, fraction);
+}
+
+Eigen::Vector3d BodyAcceleration::stage(std::int64_t step, double fraction) {
+  if (within_step_ == WithinStep::interpolated) return total(step, fraction);
+  const Eigen::Vector3d gravity(0.0, 0.0, -gravity_);
+  if (const auto* random = std::get_if<RandomForcing>(&forcing_)) {
+    const auto k = noise_->step_mean(step);
+    return gravity + random->amplitude.cwiseProduct(Eigen::Vector3d(k[0], k[1], k[2]));
+  }
+  if (const auto* sine = std::get_if<SinusoidalForcing>(&forcing_)) {
+    // (1 / dt) integral of cos(w t) over [t_n, t_n+1] = (sin(w t_n+1) - sin(w t_n)) / (w dt)
+    const double w = 2.0 * std::numbers::pi / sine->period;
+    const double t0 = static_cast<double>(step) * dt_, t1 = t0 + dt_;
+    return gravity + sine->amplitude * ((std::sin(w * t1) - std::sin(w * t0)) / (w * dt_));
+  }
+  return total(step, 0.0);  // constant in time
 }
 
 }  // namespace capsflow

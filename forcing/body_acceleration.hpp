@@ -30,15 +30,27 @@ struct NoForcing {};
 using ForcingParameters =
     std::variant<RandomForcing, SinusoidalForcing, ConstantForcing, NoForcing>;
 
+// What an integrator's stages see of alpha within a step [t_n, t_n+1]:
+//   interpolated  alpha at the stage's time, the random forcing linear between its samples K_n
+//                 and K_n+1 (the paper's per-step noise);
+//   step_mean     alpha's mean over the step, the same at every stage: for the random forcing an
+//                 exact draw of the OU process's mean given K_n and K_n+1
+//                 (CorrelatedNoise::step_mean), which restores the variance the interpolant
+//                 misses, about dt / (6 tau) of it; for a sine its exact mean.
+enum class WithinStep { interpolated, step_mean };
+
 class BodyAcceleration {
  public:
   BodyAcceleration(const ForcingParameters& forcing, double gravity, std::uint64_t seed,
-                   std::uint64_t realization, double dt);
+                   std::uint64_t realization, double dt,
+                   WithinStep within_step = WithinStep::interpolated);
 
   // alpha at t = (step + fraction) dt, 0 <= fraction <= 1 (see CorrelatedNoise::sample).
   Eigen::Vector3d alpha(std::int64_t step, double fraction);
   // b = gravity (0, 0, -1) + alpha.
   Eigen::Vector3d total(std::int64_t step, double fraction);
+  // b as the integrator's stage at (step + fraction) dt sees it (WithinStep).
+  Eigen::Vector3d stage(std::int64_t step, double fraction);
 
   // Checkpoint support (random forcing only carries state).
   CorrelatedNoise* noise() { return noise_ ? &*noise_ : nullptr; }
@@ -47,6 +59,7 @@ class BodyAcceleration {
   ForcingParameters forcing_;
   double gravity_;
   double dt_;
+  WithinStep within_step_;
   std::optional<CorrelatedNoise> noise_;
 };
 

@@ -23,10 +23,26 @@ double noise_lambda(double dt, double tau) {
   return (phi * phi - phi * std::sqrt(1.0 - phi * phi)) / denominator;
 }
 
+double noise_step_mean_variance(double x) {
+  if (x < 1e-2) return x / 6.0 - x * x * x / 60.0;
+  const double a = -std::expm1(-x);
+  return (2.0 * (x - a - 0.5 * a * a) - a * a * a / (2.0 - a)) / (x * x);
+}
+
+namespace {
+
+// The fourth stream of a realisation (directions use 0-2) carries the step means' draws.
+constexpr std::uint64_t kStepMeanStream = 3;
+
+}  // namespace
+
 CorrelatedNoise::CorrelatedNoise(std::uint64_t seed, std::uint64_t realization, double dt,
                                  double tau)
     : seed_(seed), realization_(realization), lambda_(noise_lambda(dt, tau)) {
   norm_ = std::sqrt((1.0 - lambda_) * (1.0 - lambda_) + lambda_ * lambda_);
+  const double x = dt / tau, a = -std::expm1(-x);
+  mean_coefficient_ = a / (x * (2.0 - a));
+  mean_deviation_ = std::sqrt(noise_step_mean_variance(x));
   for (int d = 0; d < 3; ++d) current_[d] = gaussian(d, 0);
   restore(0, current_);
 }
@@ -62,6 +78,17 @@ std::array<double, 3> CorrelatedNoise::sample(std::int64_t step, double fraction
   std::array<double, 3> k{};
   for (int d = 0; d < 3; ++d) k[d] = (1.0 - fraction) * current_[d] + fraction * next_[d];
   return k;
+}
+
+std::array<double, 3> CorrelatedNoise::step_mean(std::int64_t step) {
+  sample(step, 0.0);  // steps forward to `step`, or throws
+  const std::uint64_t stream = (realization_ << 2) | kStepMeanStream;
+  std::array<double, 3> mean{};
+  for (int d = 0; d < 3; ++d) {
+    const double z = box_muller_normal(seed_, stream, 3 * static_cast<std::uint64_t>(step) + d);
+    mean[d] = mean_coefficient_ * (current_[d] + next_[d]) + mean_deviation_ * z;
+  }
+  return mean;
 }
 
 }  // namespace capsflow

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "forcing/background_flow.hpp"
+#include "forcing/body_acceleration.hpp"
 #include "membrane/tether_parameters.hpp"
 #include "mesh/axis.hpp"
 #include "time/runge_kutta.hpp"
@@ -55,6 +56,8 @@ CAPSFLOW_CHOICES(TetherWeight, {TetherWeight::area, "area"}, {TetherWeight::node
 CAPSFLOW_CHOICES(ForcingType, {ForcingType::random, "random"},
                  {ForcingType::sinusoidal, "sinusoidal"}, {ForcingType::constant, "constant"},
                  {ForcingType::none, "none"})
+CAPSFLOW_CHOICES(WithinStep, {WithinStep::interpolated, "interpolated"},
+                 {WithinStep::step_mean, "step_mean"})
 CAPSFLOW_CHOICES(BackgroundFlowType, {BackgroundFlowType::none, "none"},
                  {BackgroundFlowType::simple_shear, "shear"},
                  {BackgroundFlowType::planar_extension, "extension"})

@@ -226,6 +226,8 @@ std::vector<ConfigField> make_schema() {
          "period T of the sinusoidal forcing"),
     flag("forcing", "gravity", [](auto& c) -> auto& { return c.forcing.gravity; },
          "the body acceleration includes gravity, -e_z"),
+    choice("forcing", "within_step", [](auto& c) -> auto& { return c.forcing.within_step; },
+           "what the integrator's stages see within a step: \"interpolated\", alpha at the stage's time (random: linear between the step's samples, the paper's noise); \"step_mean\", alpha's mean over the step (random: an exact draw given the two samples), the same at every stage"),
 
     choice("flow", "type", [](auto& c) -> auto& { return c.flow.type; },
            "imposed background flow"),

@@ -54,6 +54,7 @@ struct ForcingConfig {
   double tau = 3.15e-3;
   double period = 1.0;
   bool gravity = true;
+  WithinStep within_step = WithinStep::interpolated;
   bool operator==(const ForcingConfig&) const = default;
 };
 

@@ -114,10 +114,7 @@ The body acceleration of a configuration, b(t) = gravity (0, 0, -1) + alpha(t), 
 (forcing/body_acceleration.hpp, docs/model.md §5): random (paper Eq. 1-3, reproducible from (seed,
 realization)), sinusoidal A' cos(2 pi t/T), constant or none. Stateful for random forcing: steps
 must be visited in order (the current step or the next).)doc")
-      .def(py::init([](const SimulationConfig& c) {
-             return BodyAcceleration(make_forcing(c.forcing), c.forcing.gravity ? 1.0 : 0.0,
-                                     c.run.seed, c.run.realization, c.time.dt);
-           }),
+      .def(py::init([](const SimulationConfig& c) { return make_body_acceleration(c); }),
            py::arg("config"))
       .def(
           "alpha",
@@ -131,8 +128,15 @@ must be visited in order (the current step or the next).)doc")
           [](BodyAcceleration& b, std::int64_t step, double f) {
             return to_numpy(b.total(step, f));
           },
+          py::arg("step"), py::arg("fraction") = 0.0, "b = gravity (0, 0, -1) + alpha, shape (3,).")
+      .def(
+          "stage",
+          [](BodyAcceleration& b, std::int64_t step, double f) {
+            return to_numpy(b.stage(step, f));
+          },
           py::arg("step"), py::arg("fraction") = 0.0,
-          "b = gravity (0, 0, -1) + alpha, shape (3,).");
+          "b as the integrator's stage at (step + fraction) dt sees it (forcing.within_step), "
+          "shape (3,).");
 
   py::class_<Model>(m, "CapsuleModel", R"doc(
 The capsule system, state -> velocities (model/capsule_model.hpp, docs/model.md §2-4). For a state y

@@ -69,8 +69,7 @@ struct Simulation : Serialised {
   Simulation(const SimulationConfig& c, py::object acceleration)
       : config(c),
         model(c),
-        forcing(make_forcing(c.forcing), c.forcing.gravity ? 1.0 : 0.0, c.run.seed,
-                c.run.realization, c.time.dt),
+        forcing(make_body_acceleration(c)),
         stepper(model.model, c.time.integrator, c.time.dt,
                 [this](const StageTime& when) { return this->acceleration(when); }),
         stability(model.model, forcing, stepper, c.time, false),
@@ -80,7 +79,7 @@ struct Simulation : Serialised {
   }
 
   Eigen::Vector3d acceleration(const StageTime& when) {
-    if (python_acceleration.is_none()) return forcing.total(when.step, when.fraction);
+    if (python_acceleration.is_none()) return forcing.stage(when.step, when.fraction);
     py::gil_scoped_acquire acquire;
     return to_vec3(python_acceleration(when.time), "the value returned by acceleration(t)");
   }

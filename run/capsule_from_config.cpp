@@ -36,6 +36,12 @@ ForcingParameters make_forcing(const ForcingConfig& f) {
   return NoForcing{};
 }
 
+BodyAcceleration make_body_acceleration(const SimulationConfig& config) {
+  return BodyAcceleration(make_forcing(config.forcing), config.forcing.gravity ? 1.0 : 0.0,
+                          config.run.seed, config.run.realization, config.time.dt,
+                          config.forcing.within_step);
+}
+
 namespace {
 
 // A spring region that holds no node of this mesh (a narrow band on a coarse mesh, a plane below

@@ -12,6 +12,9 @@ namespace capsflow {
 
 CapsuleSetup make_capsule_setup(const SimulationConfig& config);
 ForcingParameters make_forcing(const ForcingConfig& config);
+// The run's body acceleration: forcing, gravity, (seed, realization), time.dt and
+// forcing.within_step.
+BodyAcceleration make_body_acceleration(const SimulationConfig& config);
 
 struct DerivedDensities {
   double inner_fluid;  // rho_c / rho_inf

@@ -47,11 +47,10 @@ class SimulationRun {
         started_(Clock::now()),
         resolved_(to_toml(config)),
         model_(make_capsule_setup(config)),
-        forcing_(make_forcing(config.forcing), config.forcing.gravity ? 1.0 : 0.0, config.run.seed,
-                 config.run.realization, config.time.dt),
+        forcing_(make_body_acceleration(config)),
         stepper_(
             model_, config.time.integrator, config.time.dt,
-            [this](const StageTime& when) { return forcing_.total(when.step, when.fraction); }),
+            [this](const StageTime& when) { return forcing_.stage(when.step, when.fraction); }),
         stability_(model_, forcing_, stepper_, config.time, options.progress),
         y_(first_state(config, options, model_)),
         start_(start_record(config)) {}
@@ -221,8 +220,7 @@ void check_simulation_inputs(const SimulationConfig& config, bool time_step) {
     if (auto cached = cached_settled_state(config, y.size())) y = *cached;
   }
   if (!time_step || !config.time.stability_check) return;
-  BodyAcceleration forcing(make_forcing(config.forcing), config.forcing.gravity ? 1.0 : 0.0,
-                           config.run.seed, config.run.realization, config.time.dt);
+  BodyAcceleration forcing = make_body_acceleration(config);
   require_stable_time_step(assess_time_step(model, forcing.total(0, 0.0), y, config.time),
                            config.time);
 }

@@ -10,9 +10,13 @@ relative to the reference's largest one. The reference is the first run; its own
 is what a run at half its dt (given as another run) differs from it by, times 4/3 for a
 second-order method.
 
+A run given as INTEGRATOR:DT:step_mean sees the forcing's mean over each step at every stage
+(forcing.within_step = "step_mean"); the others see it at the stage's time.
+
 Usage:
   /usr/bin/python3 scripts/compare_integrators.py BUILD OUT --level 5 \\
-      rk2:1e-4 rk2:5e-5 rkc:5e-4 rkc:1e-3 [--t-end 0.6] [--set KEY=VALUE ...] [--json]
+      rk2:1e-4 rk2:5e-5 rkc:5e-4 rkc:1e-3 rkc:1e-3:step_mean [--t-end 0.6] [--set KEY=VALUE ...]
+      [--json]
 Runs already finished under OUT are reused (delete a folder to rerun it); runs go one at a time,
 each on all cores.
 """
@@ -34,18 +38,20 @@ ROW_SPACING = 0.01  # trajectory rows compared at multiples of this time
 
 
 def parse_run(text):
-    integrator, _, dt = text.partition(":")
-    if integrator not in ("rk2", "rk4", "rkc") or not dt:
-        raise argparse.ArgumentTypeError(f"'{text}': want INTEGRATOR:DT with INTEGRATOR rk2, rk4 or rkc")
-    return integrator, float(dt)
+    integrator, _, rest = text.partition(":")
+    dt, _, within = rest.partition(":")
+    if integrator not in ("rk2", "rk4", "rkc") or not dt or within not in ("", "step_mean"):
+        raise argparse.ArgumentTypeError(
+            f"'{text}': want INTEGRATOR:DT or INTEGRATOR:DT:step_mean with INTEGRATOR rk2, rk4 or rkc")
+    return integrator, float(dt), within or "interpolated"
 
 
-def run_name(integrator, dt):
-    return f"{integrator}_{dt:g}"
+def run_name(integrator, dt, within):
+    return f"{integrator}_{dt:g}" + ("_step_mean" if within == "step_mean" else "")
 
 
-def run_one(build, out, level, integrator, dt, t_end, period, sets):
-    folder = pathlib.Path(out) / run_name(integrator, dt)
+def run_one(build, out, level, integrator, dt, within, t_end, period, sets):
+    folder = pathlib.Path(out) / run_name(integrator, dt, within)
     summary = folder / "summary.json"
     if summary.exists() and json.loads(summary.read_text()).get("status") == "completed":
         return folder
@@ -53,6 +59,7 @@ def run_one(build, out, level, integrator, dt, t_end, period, sets):
     keys = [f"mesh.membrane_level={level}", "forcing.type=sinusoidal",
             "forcing.amplitude=[0.0, 10.0, 0.0]", f"forcing.period={period}",
             f"time.integrator={integrator}", f"time.dt={dt}", f"time.t_end={t_end}",
+            f'forcing.within_step="{within}"',
             f"output.trajectory_every={every}", "output.snapshot_every=0",
             "output.rigid_velocity_every=0", f"output.fit_window=[0.0, {t_end}]"] + sets
     cmd = [str(pathlib.Path(build, "apps", "capsflow")), "run",
@@ -104,10 +111,11 @@ def table(results):
     return "\n".join(lines) + "\n"
 
 
-def describe(folder, integrator, dt, t_end):
+def describe(folder, integrator, dt, within, t_end):
     summary = json.loads((folder / "summary.json").read_text())
     stages = summary.get("time_step_stability", {}).get("stages") or (4 if integrator == "rk4" else 2)
-    return {"name": run_name(integrator, dt), "integrator": integrator, "dt": dt, "stages": int(stages),
+    return {"name": run_name(integrator, dt, within), "integrator": integrator, "dt": dt,
+            "within_step": within, "stages": int(stages),
             "evaluations_per_unit_t": stages / dt,
             "wall_seconds_per_unit_t": summary["wall_seconds"] / t_end,
             "code_version": summary["code_version"]}
@@ -126,10 +134,10 @@ def main():
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
     results, ref = [], None
-    for integrator, dt in args.runs:
-        folder = run_one(args.build, args.out, args.level, integrator, dt, args.t_end, args.period,
-                         args.sets)
-        r = describe(folder, integrator, dt, args.t_end)
+    for integrator, dt, within in args.runs:
+        folder = run_one(args.build, args.out, args.level, integrator, dt, within, args.t_end,
+                         args.period, args.sets)
+        r = describe(folder, integrator, dt, within, args.t_end)
         trajectory = read_trajectory(folder / "trajectory.csv")
         if ref is None:
             ref = trajectory

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "forcing/body_acceleration.hpp"
@@ -90,6 +91,56 @@ TEST(CorrelatedNoise, SecondStageSeesTheNextSample) {
   EXPECT_THROW(c.sample(2, 0.0), std::logic_error);
 }
 
+// The step means against the exact OU statistics at x = dt / tau = 0.317 (a = 1 - e^-x):
+// Var(mean) = 2 (x - a) / x^2, Cov(mean_n, K_n) = Cov(mean_n, K_n+1) = a / x,
+// Cov(mean_n, mean_n+1) = a^2 / x^2. The interpolant's mean (K_n + K_n+1) / 2 has variance
+// (2 - a) / 2, 0.039 lower here: about 11 of the tolerances below.
+TEST(CorrelatedNoise, StepMeansHaveTheProcesssMeanStatistics) {
+  const double dt = 1e-3, tau = 3.15e-3, x = dt / tau, a = -std::expm1(-x);
+  CorrelatedNoise noise(21, 4, dt, tau), samples(21, 4, dt, tau);
+  const int n = 1000000;
+  double var = 0, cov_start = 0, cov_end = 0, cov_next = 0, var_interpolant = 0, previous = 0;
+  for (int i = 0; i < n; ++i) {
+    const double m = noise.step_mean(i)[1];
+    const double k0 = samples.sample(i, 0.0)[1], k1 = samples.sample(i, 1.0)[1];
+    var += m * m, cov_start += m * k0, cov_end += m * k1;
+    var_interpolant += 0.25 * (k0 + k1) * (k0 + k1);
+    if (i > 0) cov_next += previous * m;
+    previous = m;
+  }
+  // Effective sample size n x / 2 ~ 160,000: standard errors below 0.0035; 4 of them.
+  const double tolerance = 0.014;
+  EXPECT_NEAR(var / n, 2.0 * (x - a) / (x * x), tolerance);
+  EXPECT_NEAR(cov_start / n, a / x, tolerance);
+  EXPECT_NEAR(cov_end / n, a / x, tolerance);
+  EXPECT_NEAR(cov_next / (n - 1), a * a / (x * x), tolerance);
+  EXPECT_NEAR(var_interpolant / n, 1.0 - 0.5 * a, tolerance);
+  EXPECT_GT(var / n - var_interpolant / n, 2.0 * tolerance);
+}
+
+TEST(CorrelatedNoise, StepMeanVarianceSeriesMeetsTheClosedForm) {
+  // At x = 1e-2 the closed form's cancellation costs about eps / x^2 = 2e-12 relative, the
+  // series' truncation x^4 / 2520 = 4e-12: both sides agree to 1e-10.
+  const double below = noise_step_mean_variance(std::nextafter(1e-2, 0.0));
+  const double at = noise_step_mean_variance(1e-2);
+  EXPECT_NEAR(below / at, 1.0, 1e-10);
+  EXPECT_NEAR(noise_step_mean_variance(0.317) / (0.317 / 6.0), 1.0, 0.02);  // near x / 6
+  EXPECT_GT(noise_step_mean_variance(1e-8), 0.0);
+}
+
+TEST(CorrelatedNoise, StepMeansAreReproducibleAndFollowTheSamples) {
+  CorrelatedNoise a(5, 2, 1e-3, 1e-2), b(5, 2, 1e-3, 1e-2), samples(5, 2, 1e-3, 1e-2);
+  for (int i = 0; i < 50; ++i) {
+    const auto m = a.step_mean(i);
+    EXPECT_EQ(m, b.step_mean(i));
+    EXPECT_EQ(a.sample(i, 0.0), samples.sample(i, 0.0));  // the samples are unchanged
+  }
+  CorrelatedNoise resumed(5, 2, 1e-3, 1e-2);
+  resumed.restore(a.step(), a.value());
+  EXPECT_EQ(resumed.step_mean(a.step()), a.step_mean(a.step()));
+  EXPECT_THROW(a.step_mean(10), std::logic_error);
+}
+
 TEST(BodyAcceleration, AddsGravityAndSinusoid) {
   BodyAcceleration sine(SinusoidalForcing{{10.0, 0.0, 0.0}, 1.0}, 1.0, 0, 0, 0.125);
   const Eigen::Vector3d b = sine.total(2, 0.0);  // t = 0.25: cos = 0
@@ -111,6 +162,42 @@ TEST(BodyAcceleration, RandomAmplitudesScaleEachDirection) {
     // Equal to rounding: with -march=native the compiler may fuse one side into an FMA.
     EXPECT_DOUBLE_EQ(b.z(), -1.0 + 5.0 * k[2]);
   }
+}
+
+TEST(BodyAcceleration, StepMeanStagesSeeTheStepsMean) {
+  const double dt = 0.05, period = 0.7;
+  BodyAcceleration sine(SinusoidalForcing{{3.0, 0.0, 0.0}, period}, 1.0, 0, 0, dt,
+                        WithinStep::step_mean);
+  for (int step : {0, 3, 11}) {
+    // the mean of cos over the step by Simpson's rule on 2000 intervals (error ~ 1e-14)
+    const int m = 2000;
+    double sum = 0.0;
+    for (int i = 0; i <= m; ++i) {
+      const double t = (step + static_cast<double>(i) / m) * dt;
+      const double weight = i == 0 || i == m ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      sum += weight * std::cos(2.0 * std::numbers::pi * t / period);
+    }
+    const double mean = 3.0 * sum / (3.0 * m);
+    for (double fraction : {0.0, 0.5, 1.0}) {
+      const Eigen::Vector3d b = sine.stage(step, fraction);
+      EXPECT_NEAR(b.x(), mean, 1e-12);
+      EXPECT_EQ(b.z(), -1.0);
+    }
+  }
+  BodyAcceleration random(RandomForcing{{2.0, 0.0, 5.0}, 1e-2}, 1.0, 3, 1, 1e-3,
+                          WithinStep::step_mean);
+  CorrelatedNoise noise(3, 1, 1e-3, 1e-2);
+  for (int i = 0; i < 10; ++i) {
+    const auto k = noise.step_mean(i);
+    EXPECT_EQ(random.stage(i, 0.0), random.stage(i, 1.0));
+    EXPECT_EQ(random.stage(i, 0.3).x(), 2.0 * k[0]);
+    EXPECT_EQ(random.alpha(i, 0.0).x(), 2.0 * noise.sample(i, 0.0)[0]);  // samples as before
+  }
+  BodyAcceleration interpolated(RandomForcing{{2.0, 0.0, 5.0}, 1e-2}, 1.0, 3, 1, 1e-3);
+  BodyAcceleration reference(RandomForcing{{2.0, 0.0, 5.0}, 1e-2}, 1.0, 3, 1, 1e-3);
+  for (int i = 0; i < 10; ++i)
+    for (double fraction : {0.0, 0.5, 1.0})
+      EXPECT_EQ(interpolated.stage(i, fraction), reference.total(i, fraction));
 }
 
 // A negative amplitude flips its series: the antithetic partner of the same realisation.

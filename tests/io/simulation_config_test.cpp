@@ -122,10 +122,10 @@ TEST(SimulationConfig, EveryChoiceKeyListsItsChoices) {
     expect_error("[" + std::string(f.section) + "]\n" + std::string(f.key) + " = \"bogus\"\n",
                  {f.name().c_str(), ("must be one of " + f.allowed).c_str(), "\"bogus\""});
   }
-  EXPECT_EQ(choice_keys, 16);  // membrane_mesh, axis, law, spontaneous_curvature,
+  EXPECT_EQ(choice_keys, 17);  // membrane_mesh, axis, law, spontaneous_curvature,
                                // spring_band_edge, spring_law, spring_anchor, spring_region,
-                               // spring_weight, forcing.type, flow.type, integrator, precision,
-                               // sphere_geometry, force_density, run.start
+                               // spring_weight, forcing.type, forcing.within_step, flow.type,
+                               // integrator, precision, sphere_geometry, force_density, run.start
 }
 
 // A configuration with every key away from its default survives to_toml -> parse, so the schema
@@ -149,7 +149,7 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   c.capsule.sphere = false;
   c.capsule.density_ratio = 10.0;
   c.capsule.volume_ratio = 32.0;
-  c.forcing = {ForcingType::sinusoidal, {1.0, -2.0, 3.0}, 0.01, 2.0, false};
+  c.forcing = {ForcingType::sinusoidal, {1.0, -2.0, 3.0}, 0.01, 2.0, false, WithinStep::step_mean};
   c.flow = {BackgroundFlowType::simple_shear, 0.5};
   c.time = {1e-4, 20.0, IntegratorType::rk4, false};
   c.output = {10, 100, 1000, 60.0, {5.0, 20.0}, 7};
@@ -165,13 +165,13 @@ TEST(SimulationConfig, EveryFieldRoundTrips) {
   [[maybe_unused]] const auto& [m1, m2, m3, m4] = c.mesh;
   [[maybe_unused]] const auto& [c1, c2, c3, c4, c5, c6, c7, c8, c9, c10, c11, c12, c13, c14, c15,
                                 c16, c17, c18, c19] = c.capsule;
-  [[maybe_unused]] const auto& [f1, f2, f3, f4, f5] = c.forcing;
+  [[maybe_unused]] const auto& [f1, f2, f3, f4, f5, f6] = c.forcing;
   [[maybe_unused]] const auto& [l1, l2] = c.flow;
   [[maybe_unused]] const auto& [t1, t2, t3, t4] = c.time;
   [[maybe_unused]] const auto& [o1, o2, o3, o4, o5, o6] = c.output;
   [[maybe_unused]] const auto& [s1, s2, s3, s4, s5, s6, s7] = c.solver;
   [[maybe_unused]] const auto& [r1, r2, r3, r4] = c.run;
-  EXPECT_EQ(config_schema().size(), 4u + 19 + 5 + 2 + 4 + 6 + 7 + 4);
+  EXPECT_EQ(config_schema().size(), 4u + 19 + 6 + 2 + 4 + 6 + 7 + 4);
 
   const SimulationConfig back = parse_simulation_config(to_toml(c));
   EXPECT_EQ(back, c);

@@ -74,4 +74,18 @@ wait "$pid" 2>/dev/null || true
 OMP_NUM_THREADS=2 "$capsflow" run --out "$work/rkc_c" --resume "${rkc[@]}" > /dev/null
 cmp -s "$work/rkc_a/trajectory.csv" "$work/rkc_c/trajectory.csv" ||
   { echo "FAIL: the resumed rkc trajectory differs from the uninterrupted one"; exit 1; }
-echo "PASS: resume after kill -9 is bitwise identical (rk2 and rkc); thread count does not change results; runs extend"
+# forcing.within_step = "step_mean": the step means are drawn from (seed, realisation, step) and
+# the samples in the checkpoint, so an extended run equals an uninterrupted one; its forcing is
+# not the interpolated one's.
+mean=("${settings[@]}" --set forcing.within_step=step_mean)
+OMP_NUM_THREADS=2 "$capsflow" run --out "$work/mean_short" "${mean[@]}" > /dev/null
+OMP_NUM_THREADS=2 "$capsflow" run --out "$work/mean_long" "${mean[@]}" --set time.t_end=0.08 \
+  --set output.fit_window=[0.0,0.08] > /dev/null
+OMP_NUM_THREADS=2 "$capsflow" run --out "$work/mean_short" --resume "${mean[@]}" \
+  --set time.t_end=0.08 --set output.fit_window=[0.0,0.08] > /dev/null
+cmp -s "$work/mean_long/trajectory.csv" "$work/mean_short/trajectory.csv" ||
+  { echo "FAIL: an extended step_mean run differs from one run to the longer t_end"; exit 1; }
+if cmp -s "$work/mean_long/trajectory.csv" "$work/long/trajectory.csv"; then
+  echo "FAIL: forcing.within_step = step_mean changed nothing"; exit 1
+fi
+echo "PASS: resume after kill -9 is bitwise identical (rk2 and rkc; step-mean forcing extends bitwise); thread count does not change results; runs extend"

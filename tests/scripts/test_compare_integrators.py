@@ -38,8 +38,13 @@ def test_runs_without_shared_rows_are_refused():
 
 
 def test_run_arguments_name_integrator_and_dt():
-    assert ci.parse_run("rkc:5e-4") == ("rkc", 5e-4)
+    assert ci.parse_run("rkc:5e-4") == ("rkc", 5e-4, "interpolated")
+    assert ci.parse_run("rkc:1e-3:step_mean") == ("rkc", 1e-3, "step_mean")
+    assert ci.run_name("rkc", 1e-3, "step_mean") == "rkc_0.001_step_mean"
+    assert ci.run_name("rk2", 1e-4, "interpolated") == "rk2_0.0001"
     with pytest.raises(argparse.ArgumentTypeError, match="rk2, rk4 or rkc"):
         ci.parse_run("euler:1e-3")
     with pytest.raises(argparse.ArgumentTypeError):
         ci.parse_run("rkc")
+    with pytest.raises(argparse.ArgumentTypeError):
+        ci.parse_run("rkc:1e-3:midpoint")

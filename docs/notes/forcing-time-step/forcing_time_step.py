@@ -61,14 +61,19 @@ def one_realization(args):
             return (amplitude[0] * ((1 - w) * a[0] + w * c[0]),
                     amplitude[1] * ((1 - w) * a[1] + w * c[1]), -1.0)
 
-        sim = capsflow.Simulation(config.with_overrides([f"time.dt={dt}"]), acceleration=b)
-        rows = sim.run(callback=lambda s: (s.time, s.observables()["volume_centre"]),
-                       every=int(round(SAMPLE_EVERY / dt)))
-        t = np.array([r[0] for r in rows])
-        centre = np.array([r[1] for r in rows]).T
-        u = capsflow.fit_migration_velocity(t, centre, *window)
-        out[f"{dt:g}"] = [float(v) for v in u["velocity"]]
+        out[f"{dt:g}"] = migration_velocity(config, dt, b, window)
     return out
+
+
+def migration_velocity(config, dt, acceleration, window):
+    """u fitted over `window` of a run at dt driven by the Python body acceleration b(t)."""
+    sim = capsflow.Simulation(config.with_overrides([f"time.dt={dt}"]), acceleration=acceleration)
+    rows = sim.run(callback=lambda s: (s.time, s.observables()["volume_centre"]),
+                   every=int(round(SAMPLE_EVERY / dt)))
+    t = np.array([r[0] for r in rows])
+    centre = np.array([r[1] for r in rows]).T
+    u = capsflow.fit_migration_velocity(t, centre, *window)
+    return [float(v) for v in u["velocity"]]
 
 
 def main():
