@@ -46,10 +46,11 @@ Eigen::Vector3d BodyAcceleration::stage(std::int64_t step, double fraction) {
     return gravity + random->amplitude.cwiseProduct(Eigen::Vector3d(k[0], k[1], k[2]));
   }
   if (const auto* sine = std::get_if<SinusoidalForcing>(&forcing_)) {
-    // (1 / dt) integral of cos(w t) over [t_n, t_n+1] = (sin(w t_n+1) - sin(w t_n)) / (w dt)
-    const double w = 2.0 * std::numbers::pi / sine->period;
-    const double t0 = static_cast<double>(step) * dt_, t1 = t0 + dt_;
-    return gravity + sine->amplitude * ((std::sin(w * t1) - std::sin(w * t0)) / (w * dt_));
+    // (1 / dt) integral of cos(w t) over [t_n, t_n+1] = cos(w t_mid) sin(w dt / 2) / (w dt / 2),
+    // which has no cancellation at small w dt (the difference of two sines has)
+    const double w = 2.0 * std::numbers::pi / sine->period, half = 0.5 * w * dt_;
+    const double t_mid = (static_cast<double>(step) + 0.5) * dt_;
+    return gravity + sine->amplitude * (std::cos(w * t_mid) * std::sin(half) / half);
   }
   return total(step, 0.0);  // constant in time
 }

@@ -108,7 +108,7 @@ TEST(CorrelatedNoise, StepMeansHaveTheProcesssMeanStatistics) {
     if (i > 0) cov_next += previous * m;
     previous = m;
   }
-  // Effective sample size n x / 2 ~ 160,000: standard errors below 0.0035; 4 of them.
+  // Effective sample size n x / 2 ~ 160,000: standard errors about 0.0035; 4 of them.
   const double tolerance = 0.014;
   EXPECT_NEAR(var / n, 2.0 * (x - a) / (x * x), tolerance);
   EXPECT_NEAR(cov_start / n, a / x, tolerance);

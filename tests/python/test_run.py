@@ -142,6 +142,26 @@ def test_python_acceleration_equals_the_constant_forcing(tiny_config):
         broken.advance(1)
 
 
+def test_step_mean_forcing_is_what_body_acceleration_stage_gives(tiny_config):
+    step_mean = tiny_config.with_overrides(['forcing.within_step="step_mean"'])
+    native = capsflow.Simulation(step_mean)
+    native.advance(20)
+    forcing = capsflow.BodyAcceleration(step_mean)
+    calls = []
+
+    def b(t):
+        step = len(calls) // 2  # Heun: two stages per step
+        calls.append(t)
+        return tuple(forcing.stage(step, 0.0 if len(calls) % 2 else 1.0))
+
+    custom = capsflow.Simulation(tiny_config, acceleration=b)
+    custom.advance(20)
+    np.testing.assert_array_equal(custom.state, native.state)
+    interpolated = capsflow.Simulation(tiny_config)
+    interpolated.advance(20)
+    assert not np.array_equal(interpolated.state, native.state)
+
+
 def test_model_evaluate_with_runge_kutta_matches_the_stepper(tiny_config):
     # The loop below starts from the reference shape and has no volume correction.
     constant = tiny_config.with_overrides(['forcing.type="constant"', "forcing.amplitude=[0.5,0,0]",
