@@ -118,14 +118,21 @@ TEST(CorrelatedNoise, StepMeansHaveTheProcesssMeanStatistics) {
   EXPECT_GT(var / n - var_interpolant / n, 2.0 * tolerance);
 }
 
-TEST(CorrelatedNoise, StepMeanVarianceSeriesMeetsTheClosedForm) {
+// The conditional variance by the law of total variance, an independent route to the closed form:
+// Var(mean) - Var(E[mean | K_n, K_n+1]) = 2 (x - a) / x^2 - c^2 Var(K_n + K_n+1), with
+// c = a / (x (2 - a)) and Var(K_n + K_n+1) = 2 (1 + e^-x) = 2 (2 - a).
+TEST(CorrelatedNoise, StepMeanVarianceIsTheTotalVarianceRemainder) {
+  for (double x : {0.02, 0.317, 1.0, 3.0}) {
+    const double a = -std::expm1(-x), c = a / (x * (2.0 - a));
+    const double remainder = 2.0 * (x - a) / (x * x) - c * c * 2.0 * (2.0 - a);
+    EXPECT_NEAR(noise_step_mean_variance(x) / remainder, 1.0, 1e-10) << "x = " << x;
+  }
   // At x = 1e-2 the closed form's cancellation costs about eps / x^2 = 2e-12 relative, the
   // series' truncation x^4 / 2520 = 4e-12: both sides agree to 1e-10.
   const double below = noise_step_mean_variance(std::nextafter(1e-2, 0.0));
   const double at = noise_step_mean_variance(1e-2);
   EXPECT_NEAR(below / at, 1.0, 1e-10);
-  EXPECT_NEAR(noise_step_mean_variance(0.317) / (0.317 / 6.0), 1.0, 0.02);  // near x / 6
-  EXPECT_GT(noise_step_mean_variance(1e-8), 0.0);
+  EXPECT_NEAR(noise_step_mean_variance(1e-8) / (1e-8 / 6.0), 1.0, 1e-12);  // the series' x / 6
 }
 
 TEST(CorrelatedNoise, StepMeansAreReproducibleAndFollowTheSamples) {

@@ -32,10 +32,7 @@ TEST_F(CheckpointerTest, DueBySteppingClockStopAndEnd) {
 
 TEST_F(CheckpointerTest, WrittenStateAndNoiseRestoreTheForcing) {
   const SimulationConfig config = small_capsule({"forcing.type=\"random\""});
-  const auto forcing_of = [&] {
-    return BodyAcceleration(make_forcing(config.forcing), 1.0, config.run.seed,
-                            config.run.realization, config.time.dt);
-  };
+  const auto forcing_of = [&] { return make_body_acceleration(config); };
   BodyAcceleration forcing = forcing_of();
   for (int n = 0; n <= 7; ++n) forcing.total(n, 0.5);
   Checkpointer checkpointer(dir_ / "checkpoint.h5", to_toml(config), config.time.dt, config.output,

@@ -15,9 +15,9 @@ struct Capsule {
   explicit Capsule(const SimulationConfig& c)
       : config(c),
         model(make_capsule_setup(c)),
-        forcing(make_forcing(c.forcing), 1.0, c.run.seed, c.run.realization, c.time.dt),
+        forcing(make_body_acceleration(c)),
         stepper(model, c.time.integrator, c.time.dt,
-                [this](const StageTime& when) { return forcing.total(when.step, when.fraction); }),
+                [this](const StageTime& when) { return forcing.stage(when.step, when.fraction); }),
         monitor(model, forcing, stepper, c.time, false),
         y(model.initial_state()) {}
   SimulationConfig config;
